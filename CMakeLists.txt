@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(orbitmon VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ORBITMON_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(ORBITMON_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(ORBITMON_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(ORBITMON_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+# One interface target carries the warning policy so every folder gets the same flags.
+add_library(orbitmon_warnings INTERFACE)
+target_compile_options(orbitmon_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion-null)
+if(ORBITMON_WERROR)
+  target_compile_options(orbitmon_warnings INTERFACE -Werror)
+endif()
+if(ORBITMON_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(NLopt CONFIG REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math (Brent minimiser)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(hil_sim)
+add_subdirectory(tools)
+
+if(ORBITMON_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(ORBITMON_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,9 @@
+# orbitmon::hil_sim — the simulated sieve (and, from issue 4, the simulated MPU-9250).
+add_library(orbitmon_hil_sim STATIC src/orbit_signal.cpp)
+add_library(orbitmon::hil_sim ALIAS orbitmon_hil_sim)
+target_include_directories(orbitmon_hil_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(orbitmon_hil_sim PUBLIC orbitmon::core PRIVATE orbitmon_warnings)
+
+# Writes a simulated recording as CSV in the format `orbitctl analyze` reads.
+add_executable(orbit-sim-csv tools/orbit_sim_csv.cpp)
+target_link_libraries(orbit-sim-csv PRIVATE orbitmon::hil_sim CLI11::CLI11 orbitmon_warnings)

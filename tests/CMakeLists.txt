@@ -1,0 +1,9 @@
+include(GoogleTest)
+
+# Shared synthetic-truth helpers for tests and benchmarks.
+add_library(orbitmon_test_support INTERFACE)
+target_include_directories(orbitmon_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(orbitmon_test_support INTERFACE orbitmon::hil_sim)
+
+add_subdirectory(core)
+add_subdirectory(tools)
