@@ -3,5 +3,5 @@ file(GLOB ORBITMON_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sr
 add_library(orbitmon_core STATIC ${ORBITMON_CORE_SOURCES})
 add_library(orbitmon::core ALIAS orbitmon_core)
 target_include_directories(orbitmon_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(orbitmon_core PUBLIC Eigen3::Eigen PRIVATE Boost::headers orbitmon_warnings)
+target_link_libraries(orbitmon_core PUBLIC Eigen3::Eigen PRIVATE NLopt::nlopt Boost::headers orbitmon_warnings)
 target_compile_features(orbitmon_core PUBLIC cxx_std_20)
