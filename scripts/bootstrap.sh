@@ -13,6 +13,8 @@ packages=(
   libmodbus-dev libgpiod-dev libsystemd-dev libsoxr-dev
   # configuration, CLI, logging, JSON
   libtomlplusplus-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
+  # CRC-32 of the device state file
+  zlib1g-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # independent clients for end-to-end tests (Debian's python3, see DESIGN.md §9)

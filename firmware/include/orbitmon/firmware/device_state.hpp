@@ -1,0 +1,60 @@
+#pragma once
+// The device state as plain data: what survives a reboot (docs/state-store.md).
+// Absent is not zero: an uncalibrated device has no calibration object, an unregistered one no
+// registration. Nothing here does I/O; state_codec.hpp maps it to and from the file.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+
+#include "orbitmon/core/calibration_model.hpp"
+
+namespace orbitmon::firmware {
+
+// One sensor calibration, eq. (1). The model is either the paper's 9 parameters
+// m_c = G R_m m + c ("rotation9"; angles in radians in memory, degrees in the file) or a full
+// affine map m_c = A m + c ("affine12").
+struct CalibrationRecord {
+  std::variant<core::CalibrationParams, core::AffineMap> model = core::CalibrationParams{};
+  double residual_rms_m_s2 = 0.0;  // RMS residual of the calibration fit
+  std::string timestamp;           // UTC ISO-8601, when the calibration was computed
+
+  [[nodiscard]] bool is_rotation9() const {
+    return std::holds_alternative<core::CalibrationParams>(model);
+  }
+  // The file's name of the model: "rotation9" or "affine12".
+  [[nodiscard]] const char* model_name() const { return is_rotation9() ? "rotation9" : "affine12"; }
+  // The map to apply to raw samples, whichever model was fitted.
+  [[nodiscard]] core::AffineMap affine_map() const {
+    if (const auto* p = std::get_if<core::CalibrationParams>(&model)) return core::to_affine(*p);
+    return std::get<core::AffineMap>(model);
+  }
+};
+
+// One registration rotation: R_a (assembly, housing -> machine, eq. 7/23) or R_f (field,
+// machine -> gravity-aligned, eq. 8/24), column-vector convention of registration_apply.hpp.
+struct RegistrationRecord {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // proper rotation (det +1)
+  double angle_uncertainty_deg = 0.0;  // 1-sigma angular uncertainty of the estimate
+  double capture_noise_m_s2 = 0.0;     // noise of the static capture it was computed from
+  std::string timestamp;               // UTC ISO-8601, when the capture was taken
+};
+
+struct DeviceState {
+  // Monotonic, incremented by every save; 0 means "never saved" (the uncalibrated default).
+  std::uint64_t generation = 0;
+  std::string saved_at;  // UTC ISO-8601 of the save that wrote this generation; empty if never
+  std::optional<CalibrationRecord> calibration;
+  std::optional<RegistrationRecord> assembly;  // R_a
+  std::optional<RegistrationRecord> field;     // R_f
+  // Analysis / inclination thresholds changed at run time, by AnalysisConfig key name
+  // (e.g. "activity_ratio_rR"). Only finiteness is checked here; the service checks names/ranges.
+  std::map<std::string, double> thresholds;
+
+  [[nodiscard]] bool calibrated() const { return calibration.has_value(); }
+};
+
+}  // namespace orbitmon::firmware

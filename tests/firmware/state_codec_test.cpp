@@ -1,0 +1,411 @@
+// The state file's codec: round trip, schema validation messages, checksum, versions,
+// migrations, truncation and flipped bytes (no files involved).
+
+#include "orbitmon/firmware/state_codec.hpp"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "test_states.hpp"
+
+namespace orbitmon::firmware {
+namespace {
+
+using nlohmann::ordered_json;
+using testing::same_content;
+using testing::sample_state;
+
+DeviceState saved_sample() {
+  DeviceState s = sample_state();
+  s.generation = 7;
+  s.saved_at = "2024-05-03T08:00:00.125Z";
+  return s;
+}
+
+TEST(StateCodec, Crc32IsTheIeeeCrc) {
+  EXPECT_EQ(state_crc32("123456789"), 0xCBF43926u);  // the standard check value
+  EXPECT_EQ(state_crc32(""), 0u);
+}
+
+TEST(StateCodec, RoundTripRotation9) {
+  const DeviceState s = saved_sample();
+  const DecodeResult d = decode_state(encode_state(s), "state.json");
+  ASSERT_TRUE(d.ok()) << d.error;
+  EXPECT_EQ(d.state->generation, 7u);
+  EXPECT_EQ(d.state->saved_at, s.saved_at);
+  EXPECT_TRUE(same_content(*d.state, s));
+  EXPECT_EQ(d.file_version, kStateVersion);
+  EXPECT_TRUE(d.migrations_applied.empty());
+}
+
+TEST(StateCodec, RoundTripAffine12AndAbsentRecords) {
+  DeviceState s = saved_sample();
+  core::AffineMap a;
+  a.matrix << 1.01, 0.002, -0.003, 0.001, 0.998, 0.0004, 0.0, -0.002, 1.003;
+  a.offset = {0.1, -0.2, 0.05};
+  s.calibration = CalibrationRecord{a, 0.02, "2024-05-01T10:00:00Z"};
+  s.field.reset();
+  const std::string text = encode_state(s);
+  const DecodeResult d = decode_state(text, "state.json");
+  ASSERT_TRUE(d.ok()) << d.error;
+  EXPECT_FALSE(d.state->calibration->is_rotation9());
+  EXPECT_TRUE(d.state->assembly.has_value());
+  EXPECT_FALSE(d.state->field.has_value());
+  EXPECT_TRUE(same_content(*d.state, s));
+  EXPECT_NE(text.find("\"field_registration\": null"), std::string::npos) << text;
+}
+
+TEST(StateCodec, UncalibratedHasNoCalibrationObjectRatherThanZeros) {
+  DeviceState s;
+  s.generation = 1;
+  s.saved_at = "2024-05-01T00:00:00Z";
+  const std::string text = encode_state(s);
+  EXPECT_NE(text.find("\"calibration\": null"), std::string::npos) << text;
+  const DecodeResult d = decode_state(text, "state.json");
+  ASSERT_TRUE(d.ok()) << d.error;
+  EXPECT_FALSE(d.state->calibrated());
+  EXPECT_FALSE(d.state->assembly.has_value());
+  EXPECT_TRUE(d.state->thresholds.empty());
+}
+
+TEST(StateCodec, FileStartsWithFormatVersionAndChecksumAndStoresDegrees) {
+  const std::string text = encode_state(saved_sample());
+  const ordered_json doc = ordered_json::parse(text);
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : doc.items()) keys.push_back(k);
+  ASSERT_GE(keys.size(), 3u);
+  EXPECT_EQ(keys[0], "format");
+  EXPECT_EQ(keys[1], "version");
+  EXPECT_EQ(keys[2], "crc32");
+  EXPECT_EQ(doc["format"], "orbitmon-device-state");
+  EXPECT_EQ(doc["version"], 1);
+  EXPECT_EQ(doc["calibration"]["model"], "rotation9");
+  EXPECT_NEAR(doc["calibration"]["angle_deg"][1].get<double>(), -1.27, 1e-12);
+  EXPECT_EQ(text.back(), '\n');
+}
+
+TEST(StateCodec, ChecksumCoversTheCanonicalContentWithoutItself) {
+  const std::string text = encode_state(saved_sample());
+  const nlohmann::json doc = nlohmann::json::parse(text);
+  char hex[9];
+  std::snprintf(hex, sizeof hex, "%08x", state_crc32(canonical_content(doc)));
+  EXPECT_EQ(doc["crc32"], hex);
+  EXPECT_EQ(canonical_content(doc).find("crc32"), std::string::npos);
+}
+
+// A document with valid checksum but one bad value: the message names file, key path, rule.
+struct BadContent {
+  const char* name;
+  std::function<void(ordered_json&)> mutate;
+  std::string expected;  // the whole error message
+};
+
+void PrintTo(const BadContent& c, std::ostream* os) {
+  *os << c.name;
+}
+
+class StateCodecBadContent : public ::testing::TestWithParam<BadContent> {};
+
+TEST_P(StateCodecBadContent, IsRefusedWithAMessageNamingKeyAndRule) {
+  ordered_json doc = state_to_json(saved_sample());
+  GetParam().mutate(doc);
+  const DecodeResult d = decode_state(seal_state_document(doc), "state.json");
+  EXPECT_EQ(d.fault, DecodeFault::invalid_content) << d.error;
+  EXPECT_FALSE(d.state.has_value());
+  EXPECT_EQ(d.error, GetParam().expected);
+}
+
+const char* const kCalKeys =
+    "allowed here: model, gain, offset_m_s2, angle_deg, residual_rms_m_s2, timestamp";
+const char* const kTopKeys =
+    "allowed here: format, version, crc32, generation, saved_at, calibration, "
+    "assembly_registration, field_registration, thresholds";
+
+INSTANTIATE_TEST_SUITE_P(
+    Schema, StateCodecBadContent,
+    ::testing::Values(
+        BadContent{"gain_not_a_number",
+                   [](ordered_json& d) { d["calibration"]["gain"][1] = "abc"; },
+                   "state.json: calibration.gain[1]: expected a finite number, got \"abc\""},
+        BadContent{"gain_negative", [](ordered_json& d) { d["calibration"]["gain"][0] = -1.0; },
+                   "state.json: calibration.gain[0]: expected a gain > 0, got -1.0"},
+        BadContent{"gain_two_elements",
+                   [](ordered_json& d) {
+                     d["calibration"]["gain"] = {1.0, 1.0};
+                   },
+                   "state.json: calibration.gain: expected an array of 3 finite numbers, got "
+                   "[1.0,1.0]"},
+        BadContent{"angle_out_of_range",
+                   [](ordered_json& d) { d["calibration"]["angle_deg"][2] = 200.0; },
+                   "state.json: calibration.angle_deg[2]: expected an angle in [-180, 180] "
+                   "degrees, got 200.0"},
+        BadContent{"unknown_model",
+                   [](ordered_json& d) { d["calibration"]["model"] = "rotation6"; },
+                   "state.json: calibration.model: expected \"rotation9\" or \"affine12\", got "
+                   "\"rotation6\""},
+        BadContent{"key_of_other_model",
+                   [](ordered_json& d) { d["calibration"]["matrix"] = ordered_json::array(); },
+                   std::string("state.json: calibration.matrix: unknown key; ") + kCalKeys},
+        BadContent{"missing_timestamp",
+                   [](ordered_json& d) { d["calibration"].erase("timestamp"); },
+                   std::string("state.json: calibration.timestamp: missing; required here: "
+                               "model, gain, offset_m_s2, angle_deg, residual_rms_m_s2, "
+                               "timestamp")},
+        BadContent{"bad_timestamp",
+                   [](ordered_json& d) { d["calibration"]["timestamp"] = "yesterday"; },
+                   "state.json: calibration.timestamp: expected a UTC ISO-8601 time like "
+                   "\"2024-05-01T12:00:00Z\", got \"yesterday\""},
+        BadContent{"local_time_timestamp",
+                   [](ordered_json& d) { d["saved_at"] = "2024-05-01T12:00:00+02:00"; },
+                   "state.json: saved_at: expected a UTC ISO-8601 time like "
+                   "\"2024-05-01T12:00:00Z\", got \"2024-05-01T12:00:00+02:00\""},
+        BadContent{"negative_residual",
+                   [](ordered_json& d) { d["calibration"]["residual_rms_m_s2"] = -0.5; },
+                   "state.json: calibration.residual_rms_m_s2: expected a finite number >= 0, "
+                   "got -0.5"},
+        BadContent{"scaled_rotation",
+                   [](ordered_json& d) {
+                     d["assembly_registration"]["matrix"] = {1.01, 0, 0, 0, 1, 0, 0, 0, 1};
+                   },
+                   "state.json: assembly_registration.matrix: expected a proper rotation "
+                   "(row-major 3x3, max |R^T R - I| <= 1e-6 and det = +1 within 1e-6), got max "
+                   "|R^T R - I| = 0.0201, det = 1.01"},
+        BadContent{"reflection",
+                   [](ordered_json& d) {
+                     d["field_registration"]["matrix"] = {1, 0, 0, 0, 1, 0, 0, 0, -1};
+                   },
+                   "state.json: field_registration.matrix: expected a proper rotation "
+                   "(row-major 3x3, max |R^T R - I| <= 1e-6 and det = +1 within 1e-6), got max "
+                   "|R^T R - I| = 0, det = -1"},
+        BadContent{
+            "matrix_eight_numbers",
+            [](ordered_json& d) { d["field_registration"]["matrix"] = {1, 0, 0, 0, 1, 0, 0, 0}; },
+            "state.json: field_registration.matrix: expected an array of 9 finite "
+            "numbers, got [1,0,0,0,1,0,0,0]"},
+        BadContent{
+            "negative_uncertainty",
+            [](ordered_json& d) { d["assembly_registration"]["angle_uncertainty_deg"] = -0.1; },
+            "state.json: assembly_registration.angle_uncertainty_deg: expected a finite "
+            "number >= 0, got -0.1"},
+        BadContent{"registration_not_object",
+                   [](ordered_json& d) { d["assembly_registration"] = 0; },
+                   "state.json: assembly_registration: expected null (not registered) or a "
+                   "registration object, got 0"},
+        BadContent{"threshold_string",
+                   [](ordered_json& d) { d["thresholds"]["activity_ratio_rR"] = "x"; },
+                   "state.json: thresholds.activity_ratio_rR: expected a finite number, got "
+                   "\"x\""},
+        BadContent{"threshold_bad_name", [](ordered_json& d) { d["thresholds"]["bad key!"] = 1.0; },
+                   "state.json: thresholds.bad key!: expected a key of 1-64 characters A-Z a-z "
+                   "0-9 _ . (an AnalysisConfig name)"},
+        BadContent{"generation_zero", [](ordered_json& d) { d["generation"] = 0; },
+                   "state.json: generation: expected an integer >= 1, got 0"},
+        BadContent{"generation_negative", [](ordered_json& d) { d["generation"] = -3; },
+                   "state.json: generation: expected an integer >= 1, got -3"},
+        BadContent{"generation_fraction", [](ordered_json& d) { d["generation"] = 1.5; },
+                   "state.json: generation: expected an integer >= 1, got 1.5"},
+        BadContent{"unknown_top_level_key", [](ordered_json& d) { d["extra"] = 1; },
+                   std::string("state.json: extra: unknown key; ") + kTopKeys},
+        BadContent{"missing_thresholds", [](ordered_json& d) { d.erase("thresholds"); },
+                   std::string("state.json: thresholds: missing; required here: format, "
+                               "version, crc32, generation, saved_at, calibration, "
+                               "assembly_registration, field_registration, thresholds")},
+        BadContent{"singular_affine",
+                   [](ordered_json& d) {
+                     d["calibration"] = {{"model", "affine12"},
+                                         {"matrix", {1, 0, 0, 1, 0, 0, 0, 0, 1}},
+                                         {"offset_m_s2", {0, 0, 0}},
+                                         {"residual_rms_m_s2", 0.01},
+                                         {"timestamp", "2024-05-01T00:00:00Z"}};
+                   },
+                   "state.json: calibration.matrix: expected a non-singular matrix (|det| >= "
+                   "1e-6), got det = 0"}),
+    [](const ::testing::TestParamInfo<BadContent>& p) { return std::string(p.param.name); });
+
+TEST(StateCodec, ChangedValueWithoutNewChecksumIsABadChecksum) {
+  std::string text = encode_state(saved_sample());
+  const auto at = text.find("4.5");  // activity_ratio_rR
+  ASSERT_NE(at, std::string::npos);
+  text[at] = '5';
+  const DecodeResult d = decode_state(text, "state.json");
+  EXPECT_EQ(d.fault, DecodeFault::bad_checksum);
+  EXPECT_NE(d.error.find("state.json: crc32: checksum mismatch (stored "), std::string::npos)
+      << d.error;
+}
+
+TEST(StateCodec, MissingOrMalformedChecksumIsABadChecksum) {
+  ordered_json doc = ordered_json::parse(encode_state(saved_sample()));
+  doc.erase("crc32");
+  DecodeResult d = decode_state(doc.dump(2), "state.json");
+  EXPECT_EQ(d.fault, DecodeFault::bad_checksum);
+  EXPECT_EQ(d.error, "state.json: crc32: expected 8 lowercase hex digits, got nothing");
+  doc["crc32"] = "CBF43926";
+  d = decode_state(doc.dump(2), "state.json");
+  EXPECT_EQ(d.fault, DecodeFault::bad_checksum);
+  EXPECT_EQ(d.error, "state.json: crc32: expected 8 lowercase hex digits, got \"CBF43926\"");
+}
+
+TEST(StateCodec, WrongFormatIsRefused) {
+  ordered_json doc = state_to_json(saved_sample());
+  doc["format"] = "something-else";
+  DecodeResult d = decode_state(seal_state_document(doc), "state.json");
+  EXPECT_EQ(d.fault, DecodeFault::wrong_format);
+  EXPECT_EQ(d.error,
+            "state.json: format: expected \"orbitmon-device-state\", got \"something-else\"");
+  d = decode_state("[1, 2, 3]", "state.json");
+  EXPECT_EQ(d.fault, DecodeFault::wrong_format);
+  EXPECT_EQ(d.error, "state.json: not a device state file: expected a JSON object, got [1,2,3]");
+}
+
+TEST(StateCodec, NewerVersionIsRefusedBeforeAnythingElseIsInterpreted) {
+  ordered_json doc = state_to_json(saved_sample());
+  doc["version"] = 2;
+  doc["a_key_from_the_future"] = true;
+  std::string text = seal_state_document(doc);
+  text.replace(text.find("\"crc32\": \"") + 10, 8, "00000000");  // its checksum rule is unknown
+  const DecodeResult d = decode_state(text, "state.json");
+  EXPECT_EQ(d.fault, DecodeFault::newer_version);
+  EXPECT_EQ(d.file_version, 2u);
+  EXPECT_EQ(d.error,
+            "state.json: version: 2 is newer than this firmware understands (1); not read, the "
+            "file is kept - update the firmware, or restore a version-1 file");
+}
+
+TEST(StateCodec, VersionMustBeAnUnsignedInteger) {
+  for (const ordered_json& v : {ordered_json("1"), ordered_json(-1), ordered_json(1.5)}) {
+    ordered_json doc = state_to_json(saved_sample());
+    doc["version"] = v;
+    const DecodeResult d = decode_state(seal_state_document(doc), "state.json");
+    EXPECT_EQ(d.fault, DecodeFault::wrong_format) << v;
+    EXPECT_EQ(d.error, "state.json: version: expected an integer >= 0, got " + v.dump());
+  }
+}
+
+// Synthetic version 0: version 1 without "thresholds" (for the migration mechanism only; the
+// firmware's own table is empty because version 1 is the first version ever written).
+ordered_json version0_document() {
+  ordered_json doc = state_to_json(saved_sample());
+  doc["version"] = 0;
+  doc.erase("thresholds");
+  return doc;
+}
+
+const std::vector<StateMigration>& synthetic_migrations() {
+  static const std::vector<StateMigration> table{
+      {0, "v0 -> v1: add an empty \"thresholds\" object",
+       [](nlohmann::json& d) { d["thresholds"] = nlohmann::json::object(); }}};
+  return table;
+}
+
+TEST(StateCodec, MigratesVersion0ThroughTheTable) {
+  const DecodeResult d =
+      decode_state(seal_state_document(version0_document()), "state.json", synthetic_migrations());
+  ASSERT_TRUE(d.ok()) << d.error;
+  EXPECT_EQ(d.file_version, 0u);
+  ASSERT_EQ(d.migrations_applied.size(), 1u);
+  EXPECT_EQ(d.migrations_applied[0], "v0 -> v1: add an empty \"thresholds\" object");
+  EXPECT_TRUE(d.state->thresholds.empty());
+  DeviceState expected = saved_sample();
+  expected.thresholds.clear();
+  EXPECT_TRUE(same_content(*d.state, expected));
+}
+
+TEST(StateCodec, Version0WithoutAMigrationIsUnsupported) {
+  ASSERT_TRUE(state_migrations().empty());
+  const DecodeResult d = decode_state(seal_state_document(version0_document()), "state.json");
+  EXPECT_EQ(d.fault, DecodeFault::unsupported_version);
+  EXPECT_EQ(d.error,
+            "state.json: version: 0 is older than any version this firmware can migrate from "
+            "(no migration from version 0; current version 1)");
+}
+
+TEST(StateCodec, OldVersionChecksumIsVerifiedBeforeMigrating) {
+  std::string text = seal_state_document(version0_document());
+  text.replace(text.find("\"crc32\": \"") + 10, 8, "00000000");
+  const DecodeResult d = decode_state(text, "state.json", synthetic_migrations());
+  EXPECT_EQ(d.fault, DecodeFault::bad_checksum);
+}
+
+TEST(StateCodec, MigrationThatBreaksTheDocumentIsRefusedNotCrashing) {
+  const std::vector<StateMigration> broken{
+      {0, "v0 -> v1 (broken)", [](nlohmann::json& d) { d["thresholds"] = 5; }}};
+  const DecodeResult d =
+      decode_state(seal_state_document(version0_document()), "state.json", broken);
+  EXPECT_EQ(d.fault, DecodeFault::invalid_content);
+  EXPECT_EQ(d.error,
+            "state.json: thresholds: expected an object of threshold name -> number, got 5");
+}
+
+TEST(StateCodec, EveryTruncationIsDetected) {
+  const std::string text = encode_state(saved_sample());
+  ASSERT_EQ(text.back(), '\n');
+  EXPECT_EQ(decode_state(std::string_view(text).substr(0, 0), "state.json").fault,
+            DecodeFault::empty);
+  for (std::size_t n = 1; n + 1 < text.size(); ++n) {
+    const DecodeResult d = decode_state(std::string_view(text).substr(0, n), "state.json");
+    ASSERT_EQ(d.fault, DecodeFault::truncated) << "cut at " << n << ": " << d.error;
+  }
+  // Only the trailing newline missing: the document is complete.
+  EXPECT_TRUE(decode_state(std::string_view(text).substr(0, text.size() - 1), "state.json").ok());
+  const DecodeResult d = decode_state(std::string_view(text).substr(0, 100), "state.json");
+  EXPECT_EQ(d.error,
+            "state.json: truncated: the JSON text ends after 100 bytes, before the document is "
+            "complete");
+}
+
+// Every single-bit flip and every whole-byte inversion of a file is refused, or (when it only
+// changes the spelling, e.g. 'e' -> 'E' in an exponent) decodes to exactly the same state.
+TEST(StateCodec, EveryFlippedBitOrByteIsDetected) {
+  const DeviceState s = saved_sample();
+  const std::string text = encode_state(s);
+  std::map<DecodeFault, int> outcomes;
+  int identical = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    for (const unsigned mask : {0x01u, 0x02u, 0x04u, 0x08u, 0x10u, 0x20u, 0x40u, 0x80u, 0xFFu}) {
+      std::string bad = text;
+      bad[i] = static_cast<char>(static_cast<unsigned char>(bad[i]) ^ mask);
+      const DecodeResult d = decode_state(bad, "state.json");
+      if (d.ok()) {
+        ASSERT_TRUE(same_content(*d.state, s)) << "byte " << i << " ^ " << mask;
+        ASSERT_EQ(d.state->generation, s.generation);
+        ASSERT_EQ(d.state->saved_at, s.saved_at);
+        ++identical;
+      } else {
+        ++outcomes[d.fault];
+      }
+    }
+  }
+  std::string summary;
+  for (const auto& [fault, n] : outcomes) {
+    summary += std::string(to_string(fault)) + "=" + std::to_string(n) + " ";
+  }
+  summary += "same-state=" + std::to_string(identical);
+  RecordProperty("outcomes", summary);
+  std::printf("%zu bytes x 9 flips: %s\n", text.size(), summary.c_str());
+  EXPECT_GT(outcomes[DecodeFault::bad_checksum], 0);
+}
+
+TEST(StateCodec, TooLargeFileIsNotParsed) {
+  const std::string huge(kMaxStateFileBytes + 1, ' ');
+  const DecodeResult d = decode_state(huge, "state.json");
+  EXPECT_EQ(d.fault, DecodeFault::too_large);
+}
+
+TEST(StateCodec, TimestampFormat) {
+  EXPECT_TRUE(is_utc_iso8601("2024-05-01T12:00:00Z"));
+  EXPECT_TRUE(is_utc_iso8601("2024-05-01T12:00:00.123456789Z"));
+  EXPECT_TRUE(is_utc_iso8601(utc_now_iso8601()));
+  EXPECT_FALSE(is_utc_iso8601("2024-05-01 12:00:00Z"));
+  EXPECT_FALSE(is_utc_iso8601("2024-13-01T12:00:00Z"));
+  EXPECT_FALSE(is_utc_iso8601("2024-05-01T24:00:00Z"));
+  EXPECT_FALSE(is_utc_iso8601("2024-05-01T12:00:00"));
+  EXPECT_FALSE(is_utc_iso8601("2024-05-01T12:00:00.Z"));
+  EXPECT_FALSE(is_utc_iso8601("2024-05-01T12:00:00ZZ"));
+}
+
+}  // namespace
+}  // namespace orbitmon::firmware
