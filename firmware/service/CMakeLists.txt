@@ -1,0 +1,30 @@
+# The service part of orbitmon::firmware (docs/service.md): config, processing, the published
+# snapshot, systemd notification, signals, logging and the composition of the daemon. orbitmond's
+# main (../orbitmond/) adds the simulated backend, the only piece that may include hil_sim.
+# GLOBAL: the static library's link-only dependencies must resolve wherever it is linked.
+find_package(tomlplusplus REQUIRED GLOBAL)
+find_package(spdlog REQUIRED GLOBAL)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET GLOBAL libsystemd)
+
+target_sources(orbitmon_firmware PRIVATE
+  config_reader.cpp
+  features_json.cpp
+  linux_sensor_backend.cpp
+  logging.cpp
+  orbit_type_debounce.cpp
+  processing.cpp
+  processing_thread.cpp
+  published_features.cpp
+  service.cpp
+  service_config.cpp
+  signal_watch.cpp
+  systemd_notify.cpp
+  thresholds.cpp
+)
+# Headers are included as "service/<name>.hpp".
+target_include_directories(orbitmon_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# spdlog is PUBLIC: logging.hpp exposes it. toml++ and libsystemd stay implementation details.
+target_link_libraries(orbitmon_firmware
+  PUBLIC spdlog::spdlog
+  PRIVATE tomlplusplus::tomlplusplus PkgConfig::SYSTEMD)

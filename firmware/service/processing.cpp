@@ -1,0 +1,187 @@
+#include "service/processing.hpp"
+
+#include <cmath>
+
+#include "orbitmon/core/registration_apply.hpp"
+
+namespace orbitmon::firmware {
+
+namespace {
+
+using core::kNaN;
+
+// The DC vector's per-axis σ of the mean: over whole periods with the sine fit's residual when
+// running (the oscillation averages out), over the whole frame with the raw spread when dormant.
+Eigen::Vector3d dc_std_of_mean(const core::Features& f, Eigen::Index frame_samples) {
+  Eigen::Vector3d s = Eigen::Vector3d::Constant(kNaN);
+  const bool running = !f.dormant && f.sine.valid && f.trimmed_samples > 0;
+  const double n =
+      running ? static_cast<double>(f.trimmed_samples) : static_cast<double>(frame_samples);
+  for (int a = 0; a < core::kAxes; ++a) {
+    const auto i = static_cast<std::size_t>(a);
+    const double sigma = running ? f.sine.axis[i].residual_std : f.axis[i].std_dev;
+    s[a] = sigma / std::sqrt(n);
+  }
+  return s;
+}
+
+bool pdf_unreliable(const core::Features& f) {
+  auto bad = [](const core::PdfFit& p) { return !p.valid || !p.identifiable; };
+  // A linear orbit has no second component to speak of: judge PC2 only for open orbits.
+  const bool open_orbit =
+      f.orbit_type == core::OrbitType::elliptical || f.orbit_type == core::OrbitType::circular;
+  return bad(f.pdf[0]) || (open_orbit && bad(f.pdf[1]));
+}
+
+}  // namespace
+
+Processor::Processor(const DeviceState& state, const Thresholds& thresholds)
+    : thresholds_(thresholds),
+      analyzer_(std::make_unique<core::Analyzer>(thresholds.analysis)),
+      inclination_(thresholds.inclination),
+      orbit_type_(thresholds.processing.orbit_type_debounce_frames) {
+  set_device_state(state);
+}
+
+void Processor::set_device_state(const DeviceState& state) {
+  calibrated_ = state.calibration.has_value();
+  calibration_ = calibrated_ ? state.calibration->affine_map() : core::AffineMap{};
+  assembly_registered_ = state.assembly.has_value();
+  field_registered_ = state.field.has_value();
+  core::Registration r;
+  if (state.assembly) r.assembly = state.assembly->rotation;
+  if (state.field) r.field = state.field->rotation;
+  rotation_ = r.combined();
+}
+
+void Processor::set_thresholds(const Thresholds& thresholds) {
+  thresholds_ = thresholds;
+  analyzer_ = std::make_unique<core::Analyzer>(thresholds.analysis);
+  latch_carried_ = latch_carried_ || inclination_.state().latched;
+  inclination_ = core::InclinationMonitor(thresholds.inclination);
+  orbit_type_.set_frames_required(thresholds.processing.orbit_type_debounce_frames);
+}
+
+void Processor::reset_inclination_latch() {
+  latch_carried_ = false;
+  inclination_.reset_latch();
+}
+
+const PublishedFeatures& Processor::process(const AcquiredFrame& in) noexcept {
+  // Same size as the last frame: Eigen reuses the buffer.
+  work_.samples = in.frame.samples;
+  work_.sample_rate_hz = in.frame.sample_rate_hz;
+  work_.start_time_ns = in.frame.start_time_ns;
+  work_.temperature_c = in.frame.temperature_c;
+  if (calibrated_) core::apply_calibration(calibration_, work_.samples);
+  core::rotate_samples(rotation_, work_.samples);
+
+  const core::AnalysisStatus status = analyzer_->analyze(work_, features_);
+  const bool data_valid = status == core::AnalysisStatus::ok &&
+                          !in.has(frame_flags::sensor_fault) &&
+                          !in.has(frame_flags::samples_missing);
+
+  tilt_ = core::Tilt{};
+  if (field_registered_) {
+    if (data_valid) {
+      tilt_ = core::measure_tilt(features_.gravity, dc_std_of_mean(features_, work_.size()),
+                                 Eigen::Vector3d::UnitX(), thresholds_.inclination);
+    }
+    inclination_.update(tilt_);  // an invalid frame is unreliable: no decision, runs broken
+  }
+
+  bool type_changed = false;
+  if (data_valid) {
+    type_changed = orbit_type_.update(features_.orbit_type);
+  } else {
+    orbit_type_.skip();
+  }
+  fill_published(in, status, data_valid, type_changed);
+  return out_;
+}
+
+void Processor::fill_published(const AcquiredFrame& in, core::AnalysisStatus status,
+                               bool data_valid, bool type_changed) noexcept {
+  namespace sb = status_bits;
+  PublishedFeatures& o = out_;
+  const std::uint64_t counter = o.frame_counter + 1;
+  const std::uint64_t dropped_before = o.frames_dropped;
+  const std::uint32_t changes_before = o.orbit_type_changes;
+  o = PublishedFeatures{};
+  o.frame_counter = counter;
+  o.sequence = in.sequence;
+  o.frames_dropped = dropped_before;
+  std::uint32_t bits = 0;
+  if (have_sequence_ && in.sequence > last_sequence_ + 1) {
+    o.frames_dropped += in.sequence - last_sequence_ - 1;
+    bits |= sb::frames_dropped;
+  }
+  have_sequence_ = true;
+  last_sequence_ = in.sequence;
+  o.frame_start_ns = in.frame.start_time_ns;
+  o.frame_flags = in.flags;
+  o.analysis_status = static_cast<std::uint8_t>(status);
+  o.orbit_type = orbit_type_.published();
+  o.orbit_type_changes = changes_before + (type_changed ? 1u : 0u);
+  o.temperature_c = in.frame.temperature_c;
+  o.sample_rate_hz = in.frame.sample_rate_hz;
+  o.chip_rate_hz = in.chip_rate_hz;
+  o.chip_rate_rel_std = in.chip_rate_rel_std;
+
+  if (calibrated_) bits |= sb::calibrated;
+  if (assembly_registered_) bits |= sb::assembly_registered;
+  if (field_registered_) bits |= sb::field_registered;
+  if (in.has(frame_flags::sensor_fault)) bits |= sb::sensor_fault;
+  if (in.has(frame_flags::saturated)) bits |= sb::saturation;
+  if (in.has(frame_flags::overflow) || in.has(frame_flags::misaligned)) bits |= sb::fifo_overflow;
+  if (in.has(frame_flags::rate_not_settled)) bits |= sb::rate_settling;
+  if (in.has(frame_flags::samples_missing)) bits |= sb::samples_missing;
+  if (type_changed) bits |= sb::orbit_type_changed;
+  if (field_registered_) {
+    const core::InclinationState& inc = inclination_.state();
+    if (inc.warning) bits |= sb::inclination_warning;
+    if (inc.alarm) bits |= sb::inclination_alarm;
+    if (inc.latched || latch_carried_) bits |= sb::inclination_latched;
+    if (inc.unreliable) bits |= sb::inclination_unreliable;
+  }
+
+  if (data_valid) {
+    const core::Features& f = features_;
+    bits |= sb::data_valid;
+    if (!f.dormant) bits |= sb::machine_running;
+    if (f.sine.valid) bits |= sb::frequency_valid;
+    if (f.phi_g_valid) bits |= sb::phi_g_valid;
+    if (!f.dormant && pdf_unreliable(f)) bits |= sb::pdf_fit_unreliable;
+    o.orbit_type_frame = f.orbit_type;
+    o.activity_ratio = f.activity_ratio;
+    o.frequency_hz = f.sine.frequency_hz;
+    o.frequency_std_hz = f.sine.frequency_std_hz;
+    o.axis_ratio = f.pca.axis_ratio;
+    o.phi_g_deg = f.phi_g_valid ? f.phi_g_deg : kNaN;
+    for (std::size_t i = 0; i < 3; ++i) {
+      o.pc_amplitude[i] = f.pc_amplitude[i];
+      o.gravity[i] = f.gravity[static_cast<Eigen::Index>(i)];
+      o.rms_acc[i] = f.axis[i].rms_acc;
+      o.iso_velocity_rms_mm_s[i] = f.axis[i].iso_velocity_rms_mm_s;
+      o.peak_acc[i] = f.axis[i].peak_acc;
+      o.crest_factor[i] = f.axis[i].crest_factor;
+      o.kurtosis[i] = f.axis[i].kurtosis;
+    }
+    o.efd_semi_axes = {f.efd.semi_major, f.efd.semi_minor};
+    for (std::size_t i = 0; i < 2; ++i) {
+      o.a_max[i] = f.spectral[i].a_max;
+      o.f_max_hz[i] = f.spectral[i].f_max_hz;
+      o.v_max_mm_s[i] = f.spectral[i].v_max_mm_s;
+      o.s_max_um[i] = f.spectral[i].s_max_um;
+      o.pdf_R[i] = f.pdf[i].amplitude_R;
+      o.pdf_sigma[i] = f.pdf[i].sigma;
+    }
+    o.tilt_total_deg = tilt_.total_deg;
+    o.tilt_about_y_deg = tilt_.about_y_deg;
+    o.tilt_about_z_deg = tilt_.about_z_deg;
+    o.tilt_std_deg = tilt_.std_deg;
+  }
+  o.status = bits;
+}
+
+}  // namespace orbitmon::firmware

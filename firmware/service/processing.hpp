@@ -1,0 +1,65 @@
+#pragma once
+// One acquired frame in, one PublishedFeatures out (DESIGN.md §1, §6): calibrate with the device
+// state's calibration (identity and `calibrated` clear without one), rotate by R_f R_a (each
+// identity when absent), analyse, measure tilt and run the inclination monitor (only when
+// field-registered; tilt is NaN otherwise), debounce the orbit type, and fill the published
+// values and status bits. Owns every buffer: after the first frame nothing is allocated, and
+// nothing throws or logs — the processing thread decides what to log.
+
+#include <cstdint>
+#include <memory>
+
+#include "orbitmon/core/analyzer.hpp"
+#include "orbitmon/core/calibration_model.hpp"
+#include "orbitmon/core/inclination.hpp"
+#include "orbitmon/firmware/acquired_frame.hpp"
+#include "orbitmon/firmware/device_state.hpp"
+#include "service/orbit_type_debounce.hpp"
+#include "service/published_features.hpp"
+#include "service/thresholds.hpp"
+
+namespace orbitmon::firmware {
+
+class Processor {
+ public:
+  // Allocates the analysis buffers (startup).
+  Processor(const DeviceState& state, const Thresholds& thresholds);
+
+  // Calibration and registrations to apply from the next frame (after commissioning).
+  void set_device_state(const DeviceState& state);
+  // New thresholds (SIGHUP): rebuilds the analyser (allocates) and the inclination monitor
+  // (its debounce counters restart; a latched alarm stays latched). Thresholds must be valid.
+  void set_thresholds(const Thresholds& thresholds);
+  // Acknowledges the inclination alarm latch.
+  void reset_inclination_latch();
+
+  const PublishedFeatures& process(const AcquiredFrame& frame) noexcept;
+
+  [[nodiscard]] const PublishedFeatures& published() const noexcept { return out_; }
+  [[nodiscard]] const core::Features& features() const noexcept { return features_; }
+  [[nodiscard]] const core::Tilt& tilt() const noexcept { return tilt_; }
+
+ private:
+  void fill_published(const AcquiredFrame& in, core::AnalysisStatus status, bool data_valid,
+                      bool type_changed) noexcept;
+
+  Thresholds thresholds_;
+  bool calibrated_ = false;
+  bool assembly_registered_ = false;
+  bool field_registered_ = false;
+  core::AffineMap calibration_{};
+  Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();  // R_f R_a
+
+  core::Frame work_;
+  std::unique_ptr<core::Analyzer> analyzer_;
+  core::Features features_{};
+  core::Tilt tilt_{};
+  core::InclinationMonitor inclination_;
+  bool latch_carried_ = false;  // latched before a threshold reload rebuilt the monitor
+  OrbitTypeDebounce orbit_type_;
+  PublishedFeatures out_{};
+  bool have_sequence_ = false;
+  std::uint64_t last_sequence_ = 0;
+};
+
+}  // namespace orbitmon::firmware

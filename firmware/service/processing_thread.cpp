@@ -1,0 +1,111 @@
+#include "service/processing_thread.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace orbitmon::firmware {
+
+namespace {
+// Frames come once a second: a short idle sleep costs nothing and keeps latency far below it.
+constexpr auto kIdleSleep = std::chrono::milliseconds(2);
+
+std::int64_t frame_end_ns(const core::Frame& f) {
+  return f.start_time_ns + static_cast<std::int64_t>(std::llround(
+                               1e9 * static_cast<double>(f.size()) / f.sample_rate_hz));
+}
+}  // namespace
+
+ProcessingThread::ProcessingThread(FramePool& pool, SensorBackend& backend,
+                                   Snapshot<PublishedFeatures>& snapshot, const DeviceState& state,
+                                   const Thresholds& thresholds, FeaturesJsonlWriter* features_out,
+                                   std::optional<std::int64_t> end_ns)
+    : pool_(pool),
+      backend_(backend),
+      snapshot_(snapshot),
+      processor_(state, thresholds),
+      features_out_(features_out),
+      end_ns_(end_ns) {}
+
+ProcessingThread::~ProcessingThread() {
+  stop_after_drain();
+}
+
+void ProcessingThread::start() {
+  stop_.store(false, kRelaxed);
+  thread_ = std::thread([this] { thread_main(); });
+}
+
+void ProcessingThread::stop_after_drain() noexcept {
+  if (!thread_.joinable()) return;
+  stop_.store(true, std::memory_order_release);
+  thread_.join();
+}
+
+void ProcessingThread::request_thresholds(const Thresholds& thresholds) {
+  const std::lock_guard lock(requests_mutex_);
+  pending_thresholds_ = thresholds;
+  has_requests_.store(true, std::memory_order_release);
+}
+
+void ProcessingThread::request_device_state(const DeviceState& state) {
+  const std::lock_guard lock(requests_mutex_);
+  pending_state_ = state;
+  has_requests_.store(true, std::memory_order_release);
+}
+
+void ProcessingThread::apply_requests() {
+  std::optional<Thresholds> thresholds;
+  std::optional<DeviceState> state;
+  {
+    const std::lock_guard lock(requests_mutex_);
+    thresholds.swap(pending_thresholds_);
+    state.swap(pending_state_);
+    has_requests_.store(false, kRelaxed);
+  }
+  if (thresholds) processor_.set_thresholds(*thresholds);
+  if (state) processor_.set_device_state(*state);
+}
+
+bool ProcessingThread::handle_one() noexcept {
+  const AcquiredFrame* frame = pool_.pop();
+  if (frame == nullptr) return false;
+  taken_.fetch_add(1, kRelaxed);
+  const std::int64_t end = frame_end_ns(frame->frame);
+  if (end_ns_ && end > *end_ns_) {
+    pool_.release(frame);
+    after_end_.fetch_add(1, kRelaxed);
+    return true;
+  }
+  const PublishedFeatures& out = processor_.process(*frame);
+  pool_.release(frame);  // the result no longer refers to the frame
+  snapshot_.publish(out);
+  processed_.fetch_add(1, kRelaxed);
+  if (features_out_ != nullptr && !features_out_failed_.load(kRelaxed)) {
+    try {
+      if (!features_out_->write(out)) features_out_failed_.store(true, kRelaxed);
+    } catch (...) {  // allocation failure while formatting: same as a failed write
+      features_out_failed_.store(true, kRelaxed);
+    }
+  }
+  backend_.frames_consumed_until(end);
+  return true;
+}
+
+void ProcessingThread::thread_main() noexcept {
+  for (;;) {
+    heartbeat_.fetch_add(1, kRelaxed);
+    if (has_requests_.load(std::memory_order_acquire)) {
+      try {
+        apply_requests();
+      } catch (...) {  // out of memory rebuilding the analyser: keep the old settings
+      }
+    }
+    if (handle_one()) continue;
+    // Empty: everything published so far is consumed. Stop only here, so a stop drains.
+    if (stop_.load(std::memory_order_acquire)) return;
+    backend_.processing_idle();
+    std::this_thread::sleep_for(kIdleSleep);
+  }
+}
+
+}  // namespace orbitmon::firmware

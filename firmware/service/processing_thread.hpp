@@ -1,0 +1,84 @@
+#pragma once
+// The processing thread (DESIGN.md §6): takes frames from the pool in order, runs the Processor,
+// publishes each result into the snapshot and, when asked, appends it to a JSON-lines file. It
+// never logs: the main thread watches the snapshot and the counters and reports what changed.
+// Threshold and device-state changes from the main thread are applied between frames.
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "orbitmon/firmware/device_state.hpp"
+#include "orbitmon/firmware/frame_pool.hpp"
+#include "service/features_json.hpp"
+#include "service/processing.hpp"
+#include "service/published_features.hpp"
+#include "service/sensor_backend.hpp"
+#include "service/snapshot.hpp"
+
+namespace orbitmon::firmware {
+
+class ProcessingThread {
+ public:
+  // `features_out` may be null. Frames ending after `end_ns` (the end of a --duration run) are
+  // taken from the pool but neither processed nor published. All references must outlive this.
+  ProcessingThread(FramePool& pool, SensorBackend& backend, Snapshot<PublishedFeatures>& snapshot,
+                   const DeviceState& state, const Thresholds& thresholds,
+                   FeaturesJsonlWriter* features_out, std::optional<std::int64_t> end_ns);
+  ~ProcessingThread();  // stops (after draining)
+  ProcessingThread(const ProcessingThread&) = delete;
+  ProcessingThread& operator=(const ProcessingThread&) = delete;
+
+  void start();
+  // Processes every frame still queued, then joins. Call after the acquisition thread stopped.
+  void stop_after_drain() noexcept;
+
+  // Main thread: applied before the next frame.
+  void request_thresholds(const Thresholds& thresholds);
+  void request_device_state(const DeviceState& state);
+
+  // Any thread (relaxed).
+  [[nodiscard]] std::uint64_t heartbeat() const noexcept { return heartbeat_.load(kRelaxed); }
+  [[nodiscard]] std::uint64_t frames_taken() const noexcept { return taken_.load(kRelaxed); }
+  [[nodiscard]] std::uint64_t frames_processed() const noexcept {
+    return processed_.load(kRelaxed);
+  }
+  [[nodiscard]] std::uint64_t frames_after_end() const noexcept {
+    return after_end_.load(kRelaxed);
+  }
+  [[nodiscard]] bool features_out_failed() const noexcept {
+    return features_out_failed_.load(kRelaxed);
+  }
+
+ private:
+  static constexpr auto kRelaxed = std::memory_order_relaxed;
+  void thread_main() noexcept;
+  // Takes and handles one frame; false when the pool was empty.
+  bool handle_one() noexcept;
+  void apply_requests();
+
+  FramePool& pool_;
+  SensorBackend& backend_;
+  Snapshot<PublishedFeatures>& snapshot_;
+  Processor processor_;
+  FeaturesJsonlWriter* features_out_;
+  std::optional<std::int64_t> end_ns_;
+
+  std::mutex requests_mutex_;
+  std::optional<Thresholds> pending_thresholds_;
+  std::optional<DeviceState> pending_state_;
+  std::atomic<bool> has_requests_{false};
+
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> heartbeat_{0};
+  std::atomic<std::uint64_t> taken_{0};
+  std::atomic<std::uint64_t> processed_{0};
+  std::atomic<std::uint64_t> after_end_{0};
+  std::atomic<bool> features_out_failed_{false};
+  std::thread thread_;
+};
+
+}  // namespace orbitmon::firmware

@@ -1,0 +1,15 @@
+#include "service/published_features.hpp"
+
+namespace orbitmon::firmware {
+
+std::string_view status_bit_name(int bit) noexcept {
+  static constexpr std::string_view kNames[status_bits::kCount] = {
+      "data_valid",          "machine_running",    "calibrated",          "assembly_registered",
+      "field_registered",    "sensor_fault",       "saturation",          "fifo_overflow",
+      "inclination_warning", "inclination_alarm",  "inclination_latched", "inclination_unreliable",
+      "orbit_type_changed",  "pdf_fit_unreliable", "frequency_valid",     "phi_g_valid",
+      "rate_settling",       "samples_missing",    "frames_dropped"};
+  return bit >= 0 && bit < status_bits::kCount ? kNames[bit] : std::string_view{};
+}
+
+}  // namespace orbitmon::firmware

@@ -1,0 +1,344 @@
+#include "service/service.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <stdexcept>
+#include <system_error>
+
+#include "service/logging.hpp"
+
+namespace orbitmon::firmware {
+
+namespace {
+
+using Steady = std::chrono::steady_clock;
+constexpr auto kStatusPeriod = std::chrono::seconds(10);
+constexpr auto kTick = std::chrono::milliseconds(250);
+// Virtual time runs many frames a second: look more often so the end of a run is seen at once.
+constexpr auto kVirtualTick = std::chrono::milliseconds(10);
+
+std::string describe_registration(const std::optional<RegistrationRecord>& r) {
+  if (!r) return "none";
+  return "taken " + (r->timestamp.empty() ? std::string("(no time)") : r->timestamp) + ", ±" +
+         format_value(r->angle_uncertainty_deg) + "°";
+}
+
+std::string value_or_na(double v, const char* unit) {
+  if (!std::isfinite(v)) return "n/a";
+  return fmt::format("{:.3f} {}", v, unit);
+}
+
+}  // namespace
+
+std::string ensure_state_directory(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(dir, ec)) return {};
+  if (std::filesystem::exists(dir, ec)) {
+    throw std::runtime_error("state directory " + dir.string() +
+                             " exists but is not a directory; fix [state] directory");
+  }
+  const std::filesystem::path parent = dir.parent_path();
+  if (!std::filesystem::is_directory(parent, ec)) {
+    throw std::runtime_error("state directory " + dir.string() +
+                             " is missing and so is its parent " + parent.string() +
+                             "; create it or fix [state] directory");
+  }
+  if (!std::filesystem::create_directory(dir, ec) && ec) {
+    throw std::runtime_error("cannot create the state directory " + dir.string() + ": " +
+                             ec.message() + "; create it or fix [state] directory");
+  }
+  return "created the state directory " + dir.string();
+}
+
+Service::Service(ServiceConfig config, ServiceOptions options, const BackendFactory& make_backend,
+                 const SignalWatch& signals)
+    : config_(std::move(config)),
+      options_(std::move(options)),
+      signals_(signals),
+      store_(config_.state_directory),
+      pool_(config_.frame_pool_frames,
+            static_cast<Eigen::Index>(config_.acquisition.frame_samples)) {
+  if (const std::string note = ensure_state_directory(config_.state_directory); !note.empty()) {
+    spdlog::info("{}", note);
+  }
+  load_state();
+  backend_ = make_backend(config_);
+  spdlog::info("sensor: {}", backend_->description());
+  const std::int64_t origin = backend_->origin_ns();
+  if (options_.duration_s) {
+    end_ns_ = origin + static_cast<std::int64_t>(std::llround(*options_.duration_s * 1e9));
+  }
+  if (options_.features_out) {
+    features_out_ = std::make_unique<FeaturesJsonlWriter>(*options_.features_out, origin);
+  }
+  processing_ = std::make_unique<ProcessingThread>(pool_, *backend_, snapshot_, state_, thresholds_,
+                                                   features_out_.get(), end_ns_);
+  acquisition_ = std::make_unique<AcquisitionThread>(backend_->source(), backend_->clock(), pool_,
+                                                     config_.acquisition);
+  if (end_ns_) {
+    // The last frame inside the run is complete this long after the run's end.
+    limit_ns_ = *end_ns_ + acquisition_->output_delay_ns() + 2 * config_.acquisition.period_ns;
+    backend_->limit_time_to(*limit_ns_);
+  }
+}
+
+Service::~Service() {
+  // A virtual-time acquisition thread may wait for time that only we can release.
+  if (backend_) backend_->release_time();
+}
+
+void Service::load_state() {
+  LoadResult loaded = store_.load();
+  // Nothing saved yet is the normal first start, not a fault; anything else is worth a warning.
+  std::error_code ec;
+  const bool never_saved = loaded.source == StateSource::none &&
+                           !std::filesystem::exists(store_.current_path(), ec) &&
+                           !std::filesystem::exists(store_.previous_path(), ec);
+  for (const std::string& fault : loaded.faults) {
+    if (never_saved) {
+      spdlog::info("device state: {}", fault);
+    } else {
+      spdlog::warn("device state: {}", fault);
+    }
+  }
+  state_ = std::move(loaded.state);
+  const std::string calibration =
+      state_.calibration
+          ? fmt::format("calibrated ({}, residual {} m/s², {})", state_.calibration->model_name(),
+                        format_value(state_.calibration->residual_rms_m_s2),
+                        state_.calibration->timestamp)
+          : std::string("uncalibrated");
+  state_summary_ = std::string(state_.calibration ? "calibrated" : "uncalibrated") + ", " +
+                   (state_.assembly ? "R_a" : "no R_a") + ", " + (state_.field ? "R_f" : "no R_f");
+  if (loaded.source == StateSource::none) {
+    spdlog::info(
+        "device state: none saved in {}: running uncalibrated and unregistered (a valid "
+        "state; commission the module to calibrate and register it)",
+        store_.dir().string());
+  } else {
+    spdlog::info("device state: generation {} from the {} file in {}, saved {}", state_.generation,
+                 to_string(loaded.source), store_.dir().string(), state_.saved_at);
+  }
+  spdlog::info("device state: {}; assembly registration R_a: {}; field registration R_f: {}",
+               calibration, describe_registration(state_.assembly),
+               describe_registration(state_.field));
+
+  thresholds_ = config_.thresholds;
+  const OverrideResult o = apply_overrides(state_.thresholds, thresholds_);
+  for (const auto& a : o.applied) spdlog::info("device state overrides {}", a);
+  for (const auto& r : o.refused) spdlog::warn("device state: {}; the config's value is used", r);
+}
+
+int Service::run() {
+  processing_->start();
+  const RealtimeStatus rt = acquisition_->start();
+  if (!rt.warning.empty()) {
+    spdlog::warn("{}", rt.warning);
+  } else if (config_.acquisition.realtime) {
+    spdlog::info("acquisition: SCHED_FIFO priority {}, memory locked",
+                 config_.acquisition.realtime_priority);
+  }
+
+  // ---- Modbus seam (issue 5) -------------------------------------------------------------
+  // Start the Modbus TCP server here: config_.modbus (listen_address, port, unit_id,
+  // max_connections) is validated already; its network thread copies snapshot_.read() into the
+  // register mapping before each reply. Stop it first in shut_down(), which closes its sockets.
+  // ----------------------------------------------------------------------------------------
+
+  notifier_.ready(status_line(snapshot_.read()));
+  spdlog::info("ready: {} backend, {}{}", to_string(config_.backend), state_summary_,
+               options_.duration_s ? fmt::format(", stopping after {} s", *options_.duration_s)
+                                   : std::string());
+
+  const auto watchdog = notifier_.watchdog_interval();
+  auto tick = backend_->virtual_time() ? kVirtualTick : kTick;
+  if (watchdog && *watchdog < tick) {
+    tick = std::chrono::duration_cast<std::chrono::milliseconds>(*watchdog);
+  }
+  auto next_watchdog = Steady::now();
+  auto next_status = Steady::now() + kStatusPeriod;
+  std::string reason;
+  for (;;) {
+    if (const auto sig = signals_.wait(tick)) {
+      if (*sig == SIGHUP) {
+        reload();
+      } else {
+        reason = *sig == SIGTERM ? "SIGTERM" : "SIGINT";
+        break;
+      }
+    }
+    backend_->poll();
+    report_driver();
+    if (processing_->features_out_failed() && !features_out_error_reported_) {
+      spdlog::error("writing {} failed (disk full?); later lines are missing",
+                    options_.features_out->string());
+      features_out_error_reported_ = true;
+    }
+    const PublishedFeatures now = snapshot_.read();
+    if (now.frame_counter != last_reported_.frame_counter) report_changes(now);
+    if (run_finished()) {
+      reason = fmt::format("end of the {} s run", *options_.duration_s);
+      break;
+    }
+    const auto t = Steady::now();
+    if (watchdog && t >= next_watchdog) {
+      if (healthy()) notifier_.watchdog();
+      next_watchdog = t + *watchdog;
+    }
+    if (t >= next_status) {
+      notifier_.status(status_line(now));
+      const AcquisitionStats a = acquisition_->counters().snapshot();
+      spdlog::debug(
+          "acquisition: {} frames, {} dropped, {} FIFO overflows, {} missed deadlines, "
+          "chip rate {:.3f} Hz{}",
+          a.frames_completed, a.frames_dropped, a.fifo_overflows, a.missed_deadlines,
+          a.chip_rate_hz, a.rate_settled ? "" : " (settling)");
+      next_status = t + kStatusPeriod;
+    }
+  }
+  shut_down(reason);
+  return 0;
+}
+
+bool Service::run_finished() const {
+  return limit_ns_ && backend_->clock().now_ns() >= *limit_ns_ &&
+         processing_->frames_taken() == pool_.published();
+}
+
+bool Service::healthy() {
+  // Both threads must have moved since the last look; a hung one lets systemd restart us.
+  const std::uint64_t beat = processing_->heartbeat();
+  const std::uint64_t wakeups = acquisition_->counters().wakeups.get();
+  const bool ok = beat != last_heartbeat_ && wakeups != last_wakeups_;
+  if (!ok) {
+    spdlog::error("watchdog withheld: the {} thread has not moved since the last check",
+                  beat == last_heartbeat_ ? "processing" : "acquisition");
+  }
+  last_heartbeat_ = beat;
+  last_wakeups_ = wakeups;
+  return ok;
+}
+
+void Service::reload() {
+  notifier_.reloading();
+  try {
+    const ServiceConfig fresh = load_service_config(config_.source);
+    Thresholds t = fresh.thresholds;
+    const OverrideResult o = apply_overrides(state_.thresholds, t);
+    for (const auto& r : o.refused) spdlog::warn("device state: {}; the config's value is used", r);
+    processing_->request_thresholds(t);
+    thresholds_ = t;
+    config_.thresholds = fresh.thresholds;
+    config_.log_level = fresh.log_level;
+    set_log_level(fresh.log_level);
+    spdlog::info(
+        "SIGHUP: thresholds and log level reloaded from {}; changes to [sensor], "
+        "[acquisition], [state] and [modbus] take effect at the next start",
+        config_.source.string());
+  } catch (const std::exception& e) {
+    spdlog::error("SIGHUP: reload refused, keeping the previous thresholds: {}", e.what());
+  }
+  notifier_.ready(status_line(snapshot_.read()));
+}
+
+void Service::report_driver() {
+  const DriverStatus s = backend_->driver_status();
+  if (s.fault == last_driver_fault_) return;
+  if (s.fault == DriverFault::none) {
+    spdlog::info("sensor: {}", describe(s));
+  } else {
+    spdlog::warn("sensor: {}", describe(s));
+  }
+  last_driver_fault_ = s.fault;
+}
+
+void Service::report_changes(const PublishedFeatures& now) {
+  namespace sb = status_bits;
+  const PublishedFeatures& was = last_reported_;
+  const auto raised = [&](std::uint32_t bit) { return now.has(bit) && !was.has(bit); };
+  const auto cleared = [&](std::uint32_t bit) { return !now.has(bit) && was.has(bit); };
+  if (was.frame_counter == 0) {
+    spdlog::info("first frame processed: {}", status_line(now));
+  }
+  if (cleared(sb::data_valid) || (was.frame_counter == 0 && !now.has(sb::data_valid))) {
+    spdlog::warn("frame {}: no valid data (analysis {}{}{})", now.frame_counter,
+                 core::to_string(static_cast<core::AnalysisStatus>(now.analysis_status)),
+                 now.has(sb::sensor_fault) ? ", sensor fault" : "",
+                 now.has(sb::samples_missing) ? ", samples missing" : "");
+  } else if (raised(sb::data_valid) && was.frame_counter != 0) {
+    spdlog::info("frame {}: valid data again", now.frame_counter);
+  }
+  if (now.orbit_type_changes != was.orbit_type_changes) {
+    spdlog::info("orbit type now {} (was {})", core::to_string(now.orbit_type),
+                 core::to_string(was.orbit_type));
+  }
+  if (now.frames_dropped != was.frames_dropped) {
+    spdlog::warn("{} frame(s) dropped before frame {}: processing fell behind acquisition",
+                 now.frames_dropped - was.frames_dropped, now.frame_counter);
+  }
+  if (raised(sb::inclination_alarm)) {
+    spdlog::warn("inclination ALARM: tilt {} (alarm at {} deg)",
+                 value_or_na(now.tilt_total_deg, "deg"),
+                 format_value(thresholds_.inclination.alarm_deg));
+  } else if (raised(sb::inclination_warning)) {
+    spdlog::warn("inclination warning: tilt {} (warning at {} deg)",
+                 value_or_na(now.tilt_total_deg, "deg"),
+                 format_value(thresholds_.inclination.warning_deg));
+  }
+  if (cleared(sb::inclination_alarm)) spdlog::info("inclination alarm cleared (still latched)");
+  if (cleared(sb::inclination_warning)) spdlog::info("inclination warning cleared");
+  if (raised(sb::saturation))
+    spdlog::warn("frame {}: samples at ±16 g (saturated)", now.frame_counter);
+  if (raised(sb::fifo_overflow))
+    spdlog::warn("frame {}: FIFO overflow, samples lost", now.frame_counter);
+  last_reported_ = now;
+}
+
+std::string Service::status_line(const PublishedFeatures& p) const {
+  std::string s = fmt::format("{}: {}; ", to_string(config_.backend), state_summary_);
+  if (p.frame_counter == 0) return s + "waiting for the first frame";
+  s += fmt::format("frame {}; ", p.frame_counter);
+  if (!p.has(status_bits::data_valid)) return s + "no valid data";
+  if (!p.has(status_bits::machine_running)) return s + "machine not running";
+  s += fmt::format("{} {}", core::to_string(p.orbit_type), value_or_na(p.frequency_hz, "Hz"));
+  if (p.has(status_bits::field_registered)) s += ", tilt " + value_or_na(p.tilt_total_deg, "deg");
+  if (p.has(status_bits::inclination_alarm)) s += " ALARM";
+  return s;
+}
+
+void Service::flush_state() {
+  if (!state_dirty_) {
+    spdlog::debug("device state unchanged since it was loaded: nothing to save");
+    return;
+  }
+  const SaveResult r = store_.save(state_);
+  for (const auto& n : r.notes) spdlog::info("device state: {}", n);
+  if (r.ok) {
+    spdlog::info("device state saved: generation {}", r.generation);
+    state_dirty_ = false;
+  } else {
+    spdlog::error("device state NOT saved: {}", r.error);
+  }
+}
+
+void Service::shut_down(const std::string& reason) {
+  notifier_.stopping("stopping: " + reason);
+  spdlog::info("stopping: {}", reason);
+  // Issue 5: stop the Modbus server here (closes its sockets) before the data sources go.
+  backend_->release_time();
+  acquisition_->stop();
+  processing_->stop_after_drain();
+  const PublishedFeatures last = snapshot_.read();
+  if (last.frame_counter != last_reported_.frame_counter) report_changes(last);
+  if (processing_->features_out_failed() && !features_out_error_reported_) {
+    spdlog::error("writing {} failed (disk full?); later lines are missing",
+                  options_.features_out->string());
+  }
+  flush_state();
+  const AcquisitionStats a = acquisition_->counters().snapshot();
+  spdlog::info("stopped: {} frames processed, {} dropped by acquisition, {} FIFO overflows",
+               processing_->frames_processed(), a.frames_dropped, a.fifo_overflows);
+}
+
+}  // namespace orbitmon::firmware

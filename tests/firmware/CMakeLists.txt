@@ -1,0 +1,25 @@
+# Tests of orbitmon::firmware's device state store (docs/state-store.md).
+#
+# state_store_tests: codec (schema, checksum, versions, truncation, flipped bytes) and the store
+#   on temp directories (load policy, generations, damaged files kept aside).
+# state_store_crash_tests: kill -9 a forked writer 500+ times mid-save (ctest label "crash").
+
+add_library(orbitmon_state_test_support STATIC temp_dir.cpp)
+target_include_directories(orbitmon_state_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(orbitmon_state_test_support PUBLIC orbitmon::firmware GTest::gtest
+                                                  PRIVATE orbitmon_warnings)
+
+add_executable(state_store_tests state_codec_test.cpp state_store_test.cpp)
+target_link_libraries(state_store_tests PRIVATE orbitmon::firmware orbitmon_state_test_support
+                                                GTest::gtest_main orbitmon_warnings)
+gtest_discover_tests(state_store_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+add_executable(state_store_crash_tests state_store_crash_test.cpp)
+target_link_libraries(state_store_crash_tests PRIVATE orbitmon::firmware
+                                                      orbitmon_state_test_support
+                                                      GTest::gtest_main orbitmon_warnings)
+gtest_discover_tests(state_store_crash_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS crash TIMEOUT 90)
+add_subdirectory(drivers)
+add_subdirectory(acquisition)
+add_subdirectory(service)
