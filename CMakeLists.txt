@@ -27,8 +27,10 @@ find_package(NLopt CONFIG REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math (Brent minimiser)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)  # crc32 for the device state file
 
 add_subdirectory(core)
+add_subdirectory(firmware)
 add_subdirectory(hil_sim)
 add_subdirectory(tools)
 

@@ -7,3 +7,7 @@ target_link_libraries(orbitmon_hil_sim PUBLIC orbitmon::core PRIVATE orbitmon_wa
 # Writes a simulated recording as CSV in the format `orbitctl analyze` reads.
 add_executable(orbit-sim-csv tools/orbit_sim_csv.cpp)
 target_link_libraries(orbit-sim-csv PRIVATE orbitmon::hil_sim CLI11::CLI11 orbitmon_warnings)
+add_subdirectory(physics)
+add_subdirectory(scenario)
+add_subdirectory(clock)
+add_subdirectory(chip)

@@ -6,4 +6,6 @@ target_include_directories(orbitmon_test_support INTERFACE ${CMAKE_CURRENT_SOURC
 target_link_libraries(orbitmon_test_support INTERFACE orbitmon::hil_sim)
 
 add_subdirectory(core)
+add_subdirectory(firmware)
 add_subdirectory(tools)
+add_subdirectory(hil_sim)

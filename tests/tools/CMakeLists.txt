@@ -2,11 +2,14 @@
 #
 # orbitctl_unit_tests: the CSV reader, framing and config file in-process (no core stages needed).
 # orbitctl_e2e_tests: runs the built orbitctl binary on generated files, as a user would.
+# orbitctl_calibrate_e2e_tests: `orbitctl calibrate` the same way; needs only core maths for
+# its synthetic bench captures, so it does not pull in the simulator.
 
 add_executable(orbitctl_unit_tests
   csv_reader_test.cpp
   config_file_test.cpp
   frame_builder_test.cpp
+  reference_matrix_test.cpp
   temp_dir.cpp
 )
 target_link_libraries(orbitctl_unit_tests PRIVATE orbitctl_lib GTest::gtest_main orbitmon_warnings)
@@ -22,3 +25,15 @@ target_link_libraries(orbitctl_e2e_tests PRIVATE orbitmon_test_support GTest::gt
 target_compile_definitions(orbitctl_e2e_tests PRIVATE ORBITCTL_PATH="$<TARGET_FILE:orbitctl>")
 add_dependencies(orbitctl_e2e_tests orbitctl)
 gtest_discover_tests(orbitctl_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+
+add_executable(orbitctl_calibrate_e2e_tests
+  calibrate_e2e_test.cpp
+  run_process.cpp
+  temp_dir.cpp
+)
+target_link_libraries(orbitctl_calibrate_e2e_tests PRIVATE orbitmon::core GTest::gtest_main
+                                                           nlohmann_json::nlohmann_json
+                                                           orbitmon_warnings)
+target_compile_definitions(orbitctl_calibrate_e2e_tests PRIVATE ORBITCTL_PATH="$<TARGET_FILE:orbitctl>")
+add_dependencies(orbitctl_calibrate_e2e_tests orbitctl)
+gtest_discover_tests(orbitctl_calibrate_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)

@@ -2,12 +2,15 @@
 # orbitctl_lib holds everything but main() so the tests link the same code the tool runs.
 add_library(orbitctl_lib STATIC
   analyze_command.cpp
+  calibrate_command.cpp
+  calibration_output.cpp
   cli.cpp
   config_file.cpp
   csv_reader.cpp
   features_json.cpp
   features_table.cpp
   frame_builder.cpp
+  reference_matrix.cpp
   text_number.cpp
 )
 target_include_directories(orbitctl_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "analyze_command.hpp"
+#include "calibrate_command.hpp"
 
 #ifndef ORBITCTL_VERSION
 #define ORBITCTL_VERSION "unknown"
@@ -20,6 +21,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
 
   AnalyzeOptions analyze;
   const CLI::App& analyze_cmd = add_analyze_command(app, analyze);
+  CalibrateOptions calibrate;
+  const CLI::App& calibrate_cmd = add_calibrate_command(app, calibrate);
 
   try {
     app.parse(argc, argv);
@@ -33,6 +36,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
 
   try {
     if (analyze_cmd.parsed()) return run_analyze(analyze, out, err);
+    if (calibrate_cmd.parsed()) return run_calibrate(calibrate, out, err);
   } catch (const std::bad_alloc&) {
     err << "orbitctl: out of memory\n";
     return kExitFailure;
