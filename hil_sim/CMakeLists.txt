@@ -1,4 +1,5 @@
-# orbitmon::hil_sim — the simulated sieve (and, from issue 4, the simulated MPU-9250).
+# orbitmon::hil_sim — the simulated sieve (physics, scenarios, virtual clock) and the simulated
+# MPU-9250 behind the register-bus interface.
 add_library(orbitmon_hil_sim STATIC src/orbit_signal.cpp)
 add_library(orbitmon::hil_sim ALIAS orbitmon_hil_sim)
 target_include_directories(orbitmon_hil_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

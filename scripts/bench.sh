@@ -1,33 +1,41 @@
 #!/usr/bin/env bash
 # Builds the benchmarks with the release preset and runs them, printing (as markdown) what goes
 # into docs/performance.md: the machine, the accuracy table, per-stage times and instructions
-# per frame. Reports only; no result makes it fail.
+# per frame, and the acquisition thread's CPU time and wake-up latency in real time (issue 4).
+# Reports only; no result makes it fail.
 #
-#   scripts/bench.sh [--draws N] [--frames K] [--no-callgrind] [--build-dir DIR]
+#   scripts/bench.sh [--draws N] [--frames K] [--no-callgrind] [--acq-seconds S]
+#                    [--no-acquisition] [--build-dir DIR]
 #
 # By default it builds the release preset (build/release). --build-dir configures DIR with the
 # same build type instead (for a private build tree next to other people's).
 #
-# Takes a few minutes: ~1 min accuracy, ~2 min timing, ~1 min callgrind (on 2 cores).
+# Takes a few minutes: ~1 min accuracy, ~2 min timing, ~1 min callgrind (on 2 cores), and
+# 2 × --acq-seconds (default 60 s each: without and with load on the other core) for acquisition.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 draws=4000        # noise draws per SNR and case (efficiency_bench)
 frames=20         # K, frames analysed under callgrind
 callgrind=1
+acquisition=1
+acq_seconds=60    # per acquisition run (without and with load)
 build_dir=
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --draws) draws="$2"; shift 2 ;;
     --frames) frames="$2"; shift 2 ;;
     --no-callgrind) callgrind=0; shift ;;
+    --acq-seconds) acq_seconds="$2"; shift 2 ;;
+    --no-acquisition) acquisition=0; shift ;;
     --build-dir) build_dir="$2"; shift 2 ;;
-    *) echo "usage: $0 [--draws N] [--frames K] [--no-callgrind] [--build-dir DIR]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--draws N] [--frames K] [--no-callgrind] [--acq-seconds S] [--no-acquisition] [--build-dir DIR]" >&2; exit 2 ;;
   esac
 done
 
 py=/usr/bin/python3
 targets=(efficiency_bench analyzer_bench analyzer_instructions)
+[[ "$acquisition" == 1 ]] && targets+=(acquisition_bench)
 if [[ -z "$build_dir" ]]; then
   build_dir=build/release
   how="cmake --preset release && cmake --build --preset release --target ${targets[*]}"
@@ -100,6 +108,22 @@ print(f"Load average at the start: {ctx.get('load_avg')}; CPU scaling enabled: "
       f"{ctx.get('cpu_scaling_enabled')}; benchmark library build: {ctx.get('library_build_type')}.")
 PY
 echo
+
+if [[ "$acquisition" == 1 ]]; then
+  echo "## Acquisition (issue 4): CPU time and wake-up latency in real time"
+  echo
+  echo "Real acquisition stack on CLOCK_MONOTONIC (simulated SPI MPU-9250, sieve model); the first"
+  echo "2 s are excluded from the statistics. Load average before: $(cut -d' ' -f1-3 /proc/loadavg)."
+  echo
+  for load in "" --load; do
+    echo "### ${load:-no load}"
+    echo
+    echo '`'"$bin/acquisition_bench --seconds $acq_seconds $load --markdown"'`'
+    echo
+    "$bin/acquisition_bench" --seconds "$acq_seconds" ${load:+"$load"} --markdown
+    echo
+  done
+fi
 
 if [[ "$callgrind" == 1 ]]; then
   if ! command -v valgrind >/dev/null; then

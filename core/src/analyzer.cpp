@@ -12,11 +12,16 @@ namespace orbitmon::core {
 
 std::string_view to_string(AnalysisStatus s) {
   switch (s) {
-    case AnalysisStatus::ok: return "ok";
-    case AnalysisStatus::too_short: return "frame too short";
-    case AnalysisStatus::too_long: return "frame longer than max_samples";
-    case AnalysisStatus::bad_sample_rate: return "sample rate not finite and positive";
-    case AnalysisStatus::non_finite: return "frame contains NaN or Inf samples";
+    case AnalysisStatus::ok:
+      return "ok";
+    case AnalysisStatus::too_short:
+      return "frame too short";
+    case AnalysisStatus::too_long:
+      return "frame longer than max_samples";
+    case AnalysisStatus::bad_sample_rate:
+      return "sample rate not finite and positive";
+    case AnalysisStatus::non_finite:
+      return "frame contains NaN or Inf samples";
   }
   return "unknown";
 }
@@ -94,7 +99,8 @@ AnalysisStatus Analyzer::analyze(const Frame& frame, Features& out) {
   out.gravity = m.leftCols(kept).rowwise().mean();
 
   for (int a = 0; a < kAxes; ++a) {
-    out.axis[a] = spectral_.axis_statistics(m.row(a).data(), static_cast<std::size_t>(kept), nu, fs);
+    out.axis[a] =
+        spectral_.axis_statistics(m.row(a).data(), static_cast<std::size_t>(kept), nu, fs);
   }
   if (!oscillating) return AnalysisStatus::ok;
 

@@ -51,12 +51,14 @@ struct AngleObjective {
   static double cost(const std::vector<double>& phi, std::vector<double>&, void* self) {
     auto* o = static_cast<AngleObjective*>(self);
     ++o->evaluations;
-    const Eigen::Matrix3Xd u = chip_rotation(Eigen::Vector3d(phi[0], phi[1], phi[2])) * *o->measured;
+    const Eigen::Matrix3Xd u =
+        chip_rotation(Eigen::Vector3d(phi[0], phi[1], phi[2])) * *o->measured;
     return std::sqrt(solve_gain_offset(u, *o->reference).cost2);
   }
 };
 
-using Model = std::function<Eigen::Vector3d(const Eigen::VectorXd& theta, const Eigen::Vector3d& m)>;
+using Model =
+    std::function<Eigen::Vector3d(const Eigen::VectorXd& theta, const Eigen::Vector3d& m)>;
 
 // Linearised parameter covariance from the position noise: with residuals r(θ, m) and
 // H = J_θᵀJ_θ, δθ = −H⁻¹J_θᵀ J_m δm, so Cov θ = H⁻¹ J_θᵀ (J_m Σ_m J_mᵀ) J_θ H⁻¹.
@@ -84,7 +86,8 @@ Eigen::MatrixXd parameter_covariance(const Model& model, const Eigen::VectorXd& 
       j_m.col(a) = -(model(theta, mp) - model(theta, mm)) / (2 * h);
     }
     const GravityCapture& c = pos[static_cast<std::size_t>(i)];
-    const Eigen::Matrix3d sigma_m = c.noise_std.array().square().matrix().asDiagonal() * (1.0 / c.samples);
+    const Eigen::Matrix3d sigma_m =
+        c.noise_std.array().square().matrix().asDiagonal() * (1.0 / c.samples);
     sigma_r.block(3 * i, 3 * i, 3, 3) = j_m * sigma_m * j_m.transpose();
   }
   const Eigen::MatrixXd h_inv = (j_theta.transpose() * j_theta).inverse();
@@ -134,12 +137,13 @@ std::string check_inputs(const std::vector<GravityCapture>& pos, const Eigen::Ma
         return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * kDeg;
       };
       const double measured = angle(pos[i].mean, pos[j].mean);
-      const double expected = angle(ref.col(static_cast<Eigen::Index>(i)),
-                                    ref.col(static_cast<Eigen::Index>(j)));
+      const double expected =
+          angle(ref.col(static_cast<Eigen::Index>(i)), ref.col(static_cast<Eigen::Index>(j)));
       if (measured < min_sep && expected >= min_sep) {
-        return say("positions %zu and %zu read the same direction (%.1f° apart) but should be "
-                   "%.0f° apart: the module was not turned between them",
-                   i + 1, j + 1, measured, expected);
+        return say(
+            "positions %zu and %zu read the same direction (%.1f° apart) but should be "
+            "%.0f° apart: the module was not turned between them",
+            i + 1, j + 1, measured, expected);
       }
     }
   }
@@ -204,7 +208,8 @@ CalibrationFit fit_calibration(const std::vector<GravityCapture>& positions,
     Eigen::MatrixXd x(4, k);
     x.topRows(3) = m;
     x.row(3).setOnes();
-    const Eigen::MatrixXd ac = (x * x.transpose()).ldlt().solve(x * reference.transpose()).transpose();
+    const Eigen::MatrixXd ac =
+        (x * x.transpose()).ldlt().solve(x * reference.transpose()).transpose();
     fit.map.matrix = ac.leftCols(3);
     fit.map.offset = ac.col(3);
     fit.params.gain = fit.map.matrix.rowwise().norm();
@@ -253,9 +258,10 @@ CalibrationFit fit_calibration(const std::vector<GravityCapture>& positions,
   for (Eigen::Index i = 0; i < k; ++i) {
     const double r = fit.residual_m_s2[static_cast<std::size_t>(i)];
     if (r > config.max_residual_m_s2) {
-      fit.reason = say("position %ld does not fit the model (residual %.3f m/s² > %.3f m/s²): wrong "
-                       "face down, or the module moved",
-                       static_cast<long>(i + 1), r, config.max_residual_m_s2);
+      fit.reason =
+          say("position %ld does not fit the model (residual %.3f m/s² > %.3f m/s²): wrong "
+              "face down, or the module moved",
+              static_cast<long>(i + 1), r, config.max_residual_m_s2);
       return fit;
     }
   }

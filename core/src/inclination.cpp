@@ -60,6 +60,8 @@ const InclinationState& InclinationMonitor::update(const Tilt& tilt) {
   return state_;
 }
 
-void InclinationMonitor::reset_latch() { state_.latched = state_.alarm; }
+void InclinationMonitor::reset_latch() {
+  state_.latched = state_.alarm;
+}
 
 }  // namespace orbitmon::core

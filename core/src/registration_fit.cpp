@@ -25,8 +25,8 @@ GravityCapture summarize_static(const Samples& samples) {
   if (n < 2) return c;
   c.mean = samples.rowwise().mean();
   for (int a = 0; a < kAxes; ++a) {
-    c.noise_std[a] = std::sqrt((samples.row(a).array() - c.mean[a]).square().sum() /
-                               static_cast<double>(n - 1));
+    c.noise_std[a] =
+        std::sqrt((samples.row(a).array() - c.mean[a]).square().sum() / static_cast<double>(n - 1));
   }
   c.samples = static_cast<double>(n);
   return c;
@@ -69,8 +69,7 @@ Eigen::Matrix3d shortest_arc_to_up(const Eigen::Vector3d& direction) {
 
 Eigen::Vector3d orient_like(const Eigen::Vector3d& singular_vector,
                             const Eigen::Vector3d& reference) {
-  return singular_vector.dot(reference) < 0.0 ? Eigen::Vector3d(-singular_vector)
-                                              : singular_vector;
+  return singular_vector.dot(reference) < 0.0 ? Eigen::Vector3d(-singular_vector) : singular_vector;
 }
 
 Eigen::Vector3d principal_gravity_direction(const Samples& samples) {

@@ -38,8 +38,7 @@ void for_each_phase(Eigen::Index n, double omega, double t0, Visit&& visit) {
 
 }  // namespace
 
-SineFitter::SineFitter(const AnalysisConfig& config)
-    : config_(config), fft_(config.max_samples) {
+SineFitter::SineFitter(const AnalysisConfig& config) : config_(config), fft_(config.max_samples) {
   spectrum_.reserve(config.max_samples / 2 + 1);
   power_.reserve(config.max_samples / 2 + 1);
 }
@@ -111,8 +110,8 @@ SineFit SineFitter::fit(const Samples& samples, double sample_rate_hz,
   n_ = samples.cols();
   active_ = active;
   t0_ = 0.5 * static_cast<double>(n_ - 1);
-  if (n_ < 16 || !(sample_rate_hz > 0.0) || std::none_of(active.begin(), active.end(),
-                                                         [](bool b) { return b; })) {
+  if (n_ < 16 || !(sample_rate_hz > 0.0) ||
+      std::none_of(active.begin(), active.end(), [](bool b) { return b; })) {
     return out;
   }
   for (int a = 0; a < kAxes; ++a) {

@@ -14,10 +14,18 @@ OrbitTruth with_axes(double a1, double a2) {
 }
 }  // namespace
 
-OrbitTruth linear_orbit() { return with_axes(40.0, 0.1); }
-OrbitTruth elliptical_orbit() { return with_axes(34.0, 21.5); }
-OrbitTruth circular_orbit() { return with_axes(29.0, 27.4); }
-OrbitTruth dormant_machine() { return with_axes(0.0, 0.0); }
+OrbitTruth linear_orbit() {
+  return with_axes(40.0, 0.1);
+}
+OrbitTruth elliptical_orbit() {
+  return with_axes(34.0, 21.5);
+}
+OrbitTruth circular_orbit() {
+  return with_axes(29.0, 27.4);
+}
+OrbitTruth dormant_machine() {
+  return with_axes(0.0, 0.0);
+}
 
 Eigen::Vector3d major_axis(const OrbitTruth& truth) {
   const double phi = truth.phi_g_deg * std::numbers::pi / 180.0;

@@ -19,10 +19,11 @@ int main(int argc, char** argv) {
   double fs = 2048.0;
   std::uint64_t seed = 1;
   bool raw = false;
-  const std::map<std::string, OrbitTruth> orbits{{"linear", orbitmon::hil_sim::linear_orbit()},
-                                                 {"elliptical", orbitmon::hil_sim::elliptical_orbit()},
-                                                 {"circular", orbitmon::hil_sim::circular_orbit()},
-                                                 {"dormant", orbitmon::hil_sim::dormant_machine()}};
+  const std::map<std::string, OrbitTruth> orbits{
+      {"linear", orbitmon::hil_sim::linear_orbit()},
+      {"elliptical", orbitmon::hil_sim::elliptical_orbit()},
+      {"circular", orbitmon::hil_sim::circular_orbit()},
+      {"dormant", orbitmon::hil_sim::dormant_machine()}};
   app.add_option("--orbit", orbit, "linear | elliptical | circular | dormant (paper Table 3)")
       ->check(CLI::IsMember({"linear", "elliptical", "circular", "dormant"}));
   app.add_option("--seconds", seconds, "length of the recording")->check(CLI::Range(0.01, 3600.0));

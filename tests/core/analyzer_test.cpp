@@ -60,7 +60,8 @@ TEST(Analyzer, RunningFrameReportsEveryQuantity) {
   testing::OrbitTruth t = testing::elliptical_orbit();
   const Features f = analyze(t);
   EXPECT_FALSE(f.dormant);
-  EXPECT_LT(std::abs(f.sine.frequency_hz - t.frequency_hz), 5.0 * testing::frequency_crlb_std_hz(t));
+  EXPECT_LT(std::abs(f.sine.frequency_hz - t.frequency_hz),
+            5.0 * testing::frequency_crlb_std_hz(t));
   EXPECT_TRUE(f.phi_g_valid);
   EXPECT_NEAR(f.phi_g_deg, t.phi_g_deg, 0.5);
   // PC amplitudes by VP: var(Â) ≥ 2σ²/N → σ_A ≈ 0.031 m/s²; 5 σ.

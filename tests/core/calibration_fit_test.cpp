@@ -126,7 +126,8 @@ TEST(CalibrationFit, RefusesDegenerateInputWithAReason) {
   same[3] = same[0];  // the module was not turned between positions 1 and 4
   CalibrationFit f = fit_calibration(same, ref, {});
   EXPECT_FALSE(f.accepted);
-  EXPECT_NE(f.reason.find("positions 1 and 4 read the same direction"), std::string::npos) << f.reason;
+  EXPECT_NE(f.reason.find("positions 1 and 4 read the same direction"), std::string::npos)
+      << f.reason;
 
   Eigen::Matrix3Xd no_z = ref;  // z never measured: two more x positions instead
   no_z.col(2) << kG, 0, 0;
@@ -157,15 +158,15 @@ TEST(CalibrationFit, RefusesOutOfToleranceParameters) {
   CalibrationParams bad = table2();
   bad.offset.z() = 95.0 * kStandardGravity * 1e-3;  // beyond ±80 mg
   const AffineMap map = to_affine(bad);
-  const CalibrationFit f =
-      fit_calibration(captures(map.matrix, map.offset, paper_reference(kG), 10), paper_reference(kG), {});
+  const CalibrationFit f = fit_calibration(
+      captures(map.matrix, map.offset, paper_reference(kG), 10), paper_reference(kG), {});
   EXPECT_FALSE(f.accepted);
   EXPECT_NE(f.reason.find("offset z"), std::string::npos) << f.reason;
   CalibrationParams weak = table2();
   weak.gain.y() = 0.93;
   const AffineMap m2 = to_affine(weak);
-  const CalibrationFit g =
-      fit_calibration(captures(m2.matrix, m2.offset, paper_reference(kG), 11), paper_reference(kG), {});
+  const CalibrationFit g = fit_calibration(captures(m2.matrix, m2.offset, paper_reference(kG), 11),
+                                           paper_reference(kG), {});
   EXPECT_FALSE(g.accepted);
   EXPECT_NE(g.reason.find("gain y"), std::string::npos) << g.reason;
 }

@@ -45,7 +45,8 @@ TEST(CalibrationModel, ForwardMatchesEquation1) {
   const AffineMap m = to_affine(p);
   const Eigen::Vector3d raw(1.0, -9.0, 2.5);
   const Eigen::Vector3d expected =
-      p.gain.asDiagonal() * (rz(p.angle_rad.z()) * ry(p.angle_rad.y()) * rx(p.angle_rad.x()) * raw) +
+      p.gain.asDiagonal() *
+          (rz(p.angle_rad.z()) * ry(p.angle_rad.y()) * rx(p.angle_rad.x()) * raw) +
       p.offset;
   EXPECT_TRUE(apply_calibration(m, raw).isApprox(expected, 1e-14));
 }

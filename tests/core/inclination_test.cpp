@@ -12,10 +12,9 @@ namespace {
 constexpr double kG = 9.81;
 
 Eigen::Vector3d tilted(double about_y_deg, double about_z_deg) {
-  const Eigen::Matrix3d r =
-      (Eigen::AngleAxisd(about_z_deg * M_PI / 180, Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(about_y_deg * M_PI / 180, Eigen::Vector3d::UnitY()))
-          .toRotationMatrix();
+  const Eigen::Matrix3d r = (Eigen::AngleAxisd(about_z_deg * M_PI / 180, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(about_y_deg * M_PI / 180, Eigen::Vector3d::UnitY()))
+                                .toRotationMatrix();
   return r * Eigen::Vector3d(kG, 0, 0);
 }
 

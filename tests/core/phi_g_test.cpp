@@ -44,11 +44,13 @@ TEST(PhiG, CovarianceFormEqualsPcaAxisUnderSignFlip) {
     const Pca p = compute_pca(f.samples, f.size(), mean);
     ASSERT_TRUE(p.valid);
     const Eigen::Vector3d v = p.axes.col(0);
-    const double from_cov = phi_g_deg_from_covariance(p.covariance(0, 0), p.covariance(0, 1),
-                                                      p.covariance(1, 1));
+    const double from_cov =
+        phi_g_deg_from_covariance(p.covariance(0, 0), p.covariance(0, 1), p.covariance(1, 1));
     // The 3-D axis has a tiny z component from noise; its x-y direction is the 2-D axis.
     EXPECT_NEAR(phi_g_deg_from_axis(v.x(), v.y()), from_cov, 0.05) << phi;
-    EXPECT_EQ(phi_g_deg_from_axis(-v.x(), -v.y()), phi_g_deg_from_axis(v.x(), v.y())) << phi;
+    // Equal up to the rounding of atan2 on the negated arguments (±180° apart before folding).
+    EXPECT_NEAR(phi_g_deg_from_axis(-v.x(), -v.y()), phi_g_deg_from_axis(v.x(), v.y()), 1e-12)
+        << phi;
   }
 }
 

@@ -49,11 +49,12 @@ TEST(Registration, RandomMountingRotationsUpToTenDegreesAreRecovered) {
     EXPECT_NEAR(m.x(), kG, bound);
     EXPECT_NEAR(m.y(), 0.0, bound);
     EXPECT_NEAR(m.z(), 0.0, bound);
-    // Only the tilt part of the mount is observable: the recovered R maps gravity exactly.
-    EXPECT_NEAR(r.rotation_deg,
-                std::acos((mount * Eigen::Vector3d::UnitX()).x()) * 180.0 / M_PI, 0.01);
-    EXPECT_NEAR(r.angle_std_deg, std::sqrt(2.0) * kNoise / std::sqrt(double(n)) / kG * 180 / M_PI,
-                1e-3);
+    // Only the tilt part of the mount is observable; its estimate scatters with the direction
+    // noise, whose reported 1σ is √2·σ/(g√n) (two perpendicular components): 5σ bound.
+    const double expected_std = std::sqrt(2.0) * kNoise / std::sqrt(double(n)) / kG * 180 / M_PI;
+    EXPECT_NEAR(r.angle_std_deg, expected_std, 0.05 * expected_std);  // σ̂ per axis: ±2 % at n=4096
+    EXPECT_NEAR(r.rotation_deg, std::acos((mount * Eigen::Vector3d::UnitX()).x()) * 180.0 / M_PI,
+                5.0 * r.angle_std_deg);
   }
 }
 
@@ -91,7 +92,7 @@ TEST(Registration, SingularVectorSignDoesNotFlipTheResult) {
   EXPECT_TRUE(r_plus.isApprox(r_minus, 1e-15));
   // The SVD direction and the mean direction agree to well below the noise (σ/(g√n) ≈ 2e-4 rad).
   EXPECT_LT(std::acos(std::min(1.0, v.dot(mean.normalized()))), 1e-4);
-  EXPECT_TRUE((r_plus * mean.normalized()).isApprox(Eigen::Vector3d::UnitX(), 1e-12));
+  EXPECT_TRUE((r_plus * v).isApprox(Eigen::Vector3d::UnitX(), 1e-12));
 }
 
 TEST(Registration, FieldRegistrationOnARunningMachine) {
@@ -115,7 +116,9 @@ TEST(Registration, FieldRegistrationOnARunningMachine) {
   const double bound = 5.0 * 1.0 / std::sqrt(pooled.samples);
   EXPECT_NEAR(g.y(), 0.0, bound);
   EXPECT_NEAR(g.z(), 0.0, bound);
-  EXPECT_LT(r.angle_std_deg, 0.05);
+  // Reported direction σ: √2·σ/(g√n) with the residual σ = 1 m/s² (σ̂ within a few %).
+  const double expected_std = std::sqrt(2.0) * 1.0 / std::sqrt(pooled.samples) / kG * 180 / M_PI;
+  EXPECT_NEAR(r.angle_std_deg, expected_std, 0.1 * expected_std);
 }
 
 TEST(Registration, RefusesBadCapturesWithAReason) {
@@ -127,7 +130,8 @@ TEST(Registration, RefusesBadCapturesWithAReason) {
   EXPECT_EQ(r.error, RegistrationError::not_still);
   EXPECT_NE(r.reason.find("not still"), std::string::npos);
   // Magnitude off g_L (wrong calibration gain of 5 %).
-  r = register_to_gravity(summarize_static(static_capture(Eigen::Vector3d(1.05 * kG, 0, 0), 2048, rng)), {});
+  r = register_to_gravity(
+      summarize_static(static_capture(Eigen::Vector3d(1.05 * kG, 0, 0), 2048, rng)), {});
   EXPECT_EQ(r.error, RegistrationError::magnitude_mismatch);
   EXPECT_NE(r.reason.find("g_L"), std::string::npos);
   // Too short, and nothing at all.

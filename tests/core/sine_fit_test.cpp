@@ -134,7 +134,9 @@ TEST(SineFit, FewPeriodsStillConverges) {
 // noise draw, so it equals σ̂²(FᵀF)⁻¹: fit that one scale k = σ̂²/σ² and require every entry to
 // match to the table's rounding (±0.0005 ×1e-3) plus 1.5 % model slack, with k within
 // 3 × √(2/(n−4)) = 13 % of 1.
-Eigen::VectorXd table1_time_axis() { return Eigen::VectorXd::LinSpaced(1000, 0.0, 2.0 * std::numbers::pi); }
+Eigen::VectorXd table1_time_axis() {
+  return Eigen::VectorXd::LinSpaced(1000, 0.0, 2.0 * std::numbers::pi);
+}
 
 TEST(SineFit, PaperTable1CovarianceStructure) {
   const Eigen::VectorXd t = table1_time_axis();
@@ -179,7 +181,8 @@ TEST(SineFit, Table1CovarianceMatchesMonteCarlo) {
       (coefs.colwise() - mean) * (coefs.colwise() - mean).transpose() / (kDraws - 1);
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
-      const double se = std::sqrt((predicted(i, i) * predicted(j, j) + predicted(i, j) * predicted(i, j)) / kDraws);
+      const double se = std::sqrt(
+          (predicted(i, i) * predicted(j, j) + predicted(i, j) * predicted(i, j)) / kDraws);
       EXPECT_NEAR(emp(i, j), predicted(i, j), 4.0 * se) << i << "," << j;
     }
   }

@@ -4,10 +4,10 @@
 #   on temp directories (load policy, generations, damaged files kept aside).
 # state_store_crash_tests: kill -9 a forked writer 500+ times mid-save (ctest label "crash").
 
-add_library(orbitmon_state_test_support STATIC temp_dir.cpp)
-target_include_directories(orbitmon_state_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(orbitmon_state_test_support PUBLIC orbitmon::firmware GTest::gtest
-                                                  PRIVATE orbitmon_warnings)
+add_library(orbitmon_state_test_support INTERFACE)
+target_include_directories(orbitmon_state_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(orbitmon_state_test_support INTERFACE orbitmon::firmware orbitmon_test_dirs
+                                                            GTest::gtest)
 
 add_executable(state_store_tests state_codec_test.cpp state_store_test.cpp)
 target_link_libraries(state_store_tests PRIVATE orbitmon::firmware orbitmon_state_test_support

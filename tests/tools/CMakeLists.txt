@@ -10,17 +10,16 @@ add_executable(orbitctl_unit_tests
   config_file_test.cpp
   frame_builder_test.cpp
   reference_matrix_test.cpp
-  temp_dir.cpp
 )
-target_link_libraries(orbitctl_unit_tests PRIVATE orbitctl_lib GTest::gtest_main orbitmon_warnings)
+target_link_libraries(orbitctl_unit_tests PRIVATE orbitctl_lib orbitmon_test_dirs GTest::gtest_main
+                                                  orbitmon_warnings)
 gtest_discover_tests(orbitctl_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(orbitctl_e2e_tests
   orbitctl_e2e_test.cpp
   run_process.cpp
-  temp_dir.cpp
 )
-target_link_libraries(orbitctl_e2e_tests PRIVATE orbitmon_test_support GTest::gtest_main
+target_link_libraries(orbitctl_e2e_tests PRIVATE orbitmon_test_support orbitmon_test_dirs GTest::gtest_main
                                                  nlohmann_json::nlohmann_json orbitmon_warnings)
 target_compile_definitions(orbitctl_e2e_tests PRIVATE ORBITCTL_PATH="$<TARGET_FILE:orbitctl>")
 add_dependencies(orbitctl_e2e_tests orbitctl)
@@ -29,9 +28,8 @@ gtest_discover_tests(orbitctl_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 add_executable(orbitctl_calibrate_e2e_tests
   calibrate_e2e_test.cpp
   run_process.cpp
-  temp_dir.cpp
 )
-target_link_libraries(orbitctl_calibrate_e2e_tests PRIVATE orbitmon::core GTest::gtest_main
+target_link_libraries(orbitctl_calibrate_e2e_tests PRIVATE orbitmon::core orbitmon_test_dirs GTest::gtest_main
                                                            nlohmann_json::nlohmann_json
                                                            orbitmon_warnings)
 target_compile_definitions(orbitctl_calibrate_e2e_tests PRIVATE ORBITCTL_PATH="$<TARGET_FILE:orbitctl>")

@@ -1,27 +1,10 @@
 #pragma once
-// A fresh directory under the system temp dir, removed with everything in it on destruction.
-// Test inputs live here, never in the source tree.
+// The shared test directory helpers (tests/support/test_dir.hpp) under the orbitctl tests' names.
 
-#include <filesystem>
-#include <string>
-#include <string_view>
+#include "test_dir.hpp"
 
 namespace orbitctl::testing {
-
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-
-  // Writes `content` byte for byte to `name` inside the directory; returns the full path.
-  std::string write(std::string_view name, std::string_view content) const;
-
- private:
-  std::filesystem::path path_;
-};
-
+using orbitmon::testing::read_file;
+using orbitmon::testing::TempDir;
+using orbitmon::testing::write_file;
 }  // namespace orbitctl::testing

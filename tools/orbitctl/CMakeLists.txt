@@ -10,6 +10,7 @@ add_library(orbitctl_lib STATIC
   features_json.cpp
   features_table.cpp
   frame_builder.cpp
+  input_file.cpp
   reference_matrix.cpp
   text_number.cpp
 )

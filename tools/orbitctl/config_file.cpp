@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "input_error.hpp"
+#include "input_file.hpp"
 #include "text_number.hpp"
 
 namespace orbitctl {
@@ -215,16 +216,7 @@ void apply_config(std::istream& in, std::string_view source, AnalysisConfig& con
 }
 
 AnalysisConfig read_config_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw file_error(path, "cannot read the config file: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int err = errno;
-    throw file_error(path, std::string("cannot open the config file: ") +
-                               (err != 0 ? std::strerror(err) : "unknown error"));
-  }
+  std::ifstream in = open_input_file(path, "the config file");
   AnalysisConfig config;
   apply_config(in, path, config);
   return config;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "input_error.hpp"
+#include "input_file.hpp"
 #include "text_number.hpp"
 
 namespace orbitctl {
@@ -228,16 +229,7 @@ CsvData parse_csv(std::istream& in, std::string_view source) {
 }
 
 CsvData read_csv_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw file_error(path, "cannot read the file: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int err = errno;
-    throw file_error(path, std::string("cannot open the file: ") +
-                               (err != 0 ? std::strerror(err) : "unknown error"));
-  }
+  std::ifstream in = open_input_file(path, "the file");
   return parse_csv(in, path);
 }
 

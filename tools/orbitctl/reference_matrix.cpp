@@ -12,6 +12,7 @@
 
 #include "csv_reader.hpp"
 #include "input_error.hpp"
+#include "input_file.hpp"
 #include "text_number.hpp"
 
 namespace orbitctl {
@@ -148,16 +149,7 @@ ReferenceMatrix parse_reference_matrix(std::istream& in, std::string_view source
 }
 
 ReferenceMatrix read_reference_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw file_error(path, "cannot read the file: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int err = errno;
-    throw file_error(path, std::string("cannot open the file: ") +
-                               (err != 0 ? std::strerror(err) : "unknown error"));
-  }
+  std::ifstream in = open_input_file(path, "the file");
   return parse_reference_matrix(in, path);
 }
 

@@ -13,7 +13,9 @@ inline void note() {
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 namespace orbitmon::testing {
-bool allocation_counting_available() { return false; }
+bool allocation_counting_available() {
+  return false;
+}
 }  // namespace orbitmon::testing
 #else
 extern "C" {
@@ -48,10 +50,14 @@ int posix_memalign(void** out, std::size_t al, std::size_t n) {
   *out = __libc_memalign(al, n);
   return *out ? 0 : 12;  // ENOMEM
 }
-void free(void* p) { __libc_free(p); }
+void free(void* p) {
+  __libc_free(p);
+}
 }
 namespace orbitmon::testing {
-bool allocation_counting_available() { return true; }
+bool allocation_counting_available() {
+  return true;
+}
 }  // namespace orbitmon::testing
 #endif
 
@@ -60,6 +66,10 @@ AllocationCounter::AllocationCounter() {
   g_count.store(0);
   g_counting.store(true);
 }
-AllocationCounter::~AllocationCounter() { g_counting.store(false); }
-std::size_t AllocationCounter::count() const { return g_count.load(); }
+AllocationCounter::~AllocationCounter() {
+  g_counting.store(false);
+}
+std::size_t AllocationCounter::count() const {
+  return g_count.load();
+}
 }  // namespace orbitmon::testing

@@ -15,7 +15,7 @@ add_executable(service_tests
 )
 target_include_directories(service_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # hil_sim: the process test compares the features with the scenario's truth.
-target_link_libraries(service_tests PRIVATE orbitmon::firmware orbitmon::hil_sim
+target_link_libraries(service_tests PRIVATE orbitmon::firmware orbitmon::hil_sim orbitmon_test_dirs
                                             GTest::gtest_main Threads::Threads orbitmon_warnings)
 target_compile_definitions(service_tests PRIVATE
   ORBITMOND_PATH="$<TARGET_FILE:orbitmond>"

@@ -5,26 +5,13 @@
 #include <string>
 #include <string_view>
 
+#include "test_dir.hpp"
+
 namespace orbitmon::firmware::testing {
 
-// A fresh directory under $TMPDIR (or /tmp), removed with everything in it on destruction.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
-  [[nodiscard]] std::filesystem::path operator/(std::string_view name) const {
-    return path_ / name;
-  }
-
- private:
-  std::filesystem::path path_;
-};
-
-void write_file(const std::filesystem::path& path, std::string_view text);
-[[nodiscard]] std::string read_file(const std::filesystem::path& path);
+using orbitmon::testing::read_file;
+using orbitmon::testing::TempDir;
+using orbitmon::testing::write_file;
 
 // The repository's config/ directory and a scenario in it.
 [[nodiscard]] std::filesystem::path config_dir();

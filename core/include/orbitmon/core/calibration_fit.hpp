@@ -17,13 +17,13 @@ enum class CalibrationModelKind { rotation9, affine12 };
 
 struct CalibrationFitConfig {
   CalibrationModelKind model = CalibrationModelKind::rotation9;
-  double g_local_m_s2 = 9.81;  // g_L in M_r (5): local gravity; 9.80665 is standard gravity
+  double g_local_m_s2 = 9.81;        // g_L in M_r (5): local gravity; 9.80665 is standard gravity
   double max_gain_deviation = 0.05;  // |g_i − 1| above this: refused
   // Datasheet zero-g tolerance (MPU-9250: ±60 mg x/y, ±80 mg z), mg of standard gravity.
   Eigen::Vector3d max_offset_mg{60.0, 60.0, 80.0};
-  double still_max_std_m_s2 = 0.3;     // a position noisier than this was not still
-  double min_samples = 1000;           // per position
-  double max_residual_m_s2 = 0.1;      // a position that does not fit: wrong face, moved
+  double still_max_std_m_s2 = 0.3;             // a position noisier than this was not still
+  double min_samples = 1000;                   // per position
+  double max_residual_m_s2 = 0.1;              // a position that does not fit: wrong face, moved
   double min_direction_separation_deg = 30.0;  // two positions closer than this read "the same"
 };
 

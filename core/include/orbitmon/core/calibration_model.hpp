@@ -8,8 +8,8 @@
 namespace orbitmon::core {
 
 struct CalibrationParams {
-  Eigen::Vector3d gain = Eigen::Vector3d::Ones();     // g_x, g_y, g_z (dimensionless)
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();   // c_x, c_y, c_z in m/s²
+  Eigen::Vector3d gain = Eigen::Vector3d::Ones();       // g_x, g_y, g_z (dimensionless)
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();     // c_x, c_y, c_z in m/s²
   Eigen::Vector3d angle_rad = Eigen::Vector3d::Zero();  // phi_x, phi_y, phi_z
 };
 

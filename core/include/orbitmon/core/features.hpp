@@ -17,12 +17,12 @@ enum class OrbitType : std::uint8_t { dormant = 0, linear = 1, elliptical = 2, c
 
 // Per machine axis: the quantities industrial vibration transmitters publish.
 struct AxisStatistics {
-  double dc = kNaN;                   // mean, m/s² (gravity + offset)
-  double std_dev = kNaN;              // standard deviation about the mean, m/s²
-  double rms_acc = kNaN;              // RMS of the mean-free signal, m/s²
-  double peak_acc = kNaN;             // max |a - mean|, m/s²
-  double crest_factor = kNaN;         // peak / RMS
-  double kurtosis = kNaN;             // 4th standardised moment (3 for Gaussian, 1.5 for a sine)
+  double dc = kNaN;                     // mean, m/s² (gravity + offset)
+  double std_dev = kNaN;                // standard deviation about the mean, m/s²
+  double rms_acc = kNaN;                // RMS of the mean-free signal, m/s²
+  double peak_acc = kNaN;               // max |a - mean|, m/s²
+  double crest_factor = kNaN;           // peak / RMS
+  double kurtosis = kNaN;               // 4th standardised moment (3 for Gaussian, 1.5 for a sine)
   double iso_velocity_rms_mm_s = kNaN;  // RMS velocity in the ISO 10816 band, mm/s
 };
 
@@ -49,17 +49,17 @@ struct Pca {
   bool valid = false;
   Eigen::Vector3d singular_values = Eigen::Vector3d::Constant(kNaN);  // normalised, s1 = 1
   Eigen::Vector3d component_std = Eigen::Vector3d::Constant(kNaN);    // σ_i = s_i / sqrt(n)
-  Eigen::Matrix3d axes = Eigen::Matrix3d::Constant(kNaN);  // columns: principal directions
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Constant(kNaN);        // columns: principal directions
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Constant(kNaN);  // of the mean-free data, (m/s²)²
-  double axis_ratio = kNaN;  // noise-corrected b/a
+  double axis_ratio = kNaN;                                      // noise-corrected b/a
 };
 
 // Eq. (29)-(32) for one principal component.
 struct SpectralPeak {
-  double a_max = kNaN;           // peak amplitude, m/s²
+  double a_max = kNaN;  // peak amplitude, m/s²
   double f_max_hz = kNaN;
-  double v_max_mm_s = kNaN;      // a / (2π f), eq. (31)
-  double s_max_um = kNaN;        // v / (π f), eq. (32): peak-to-peak displacement
+  double v_max_mm_s = kNaN;  // a / (2π f), eq. (31)
+  double s_max_um = kNaN;    // v / (π f), eq. (32): peak-to-peak displacement
 };
 
 // Eq. (33)-(36) for one principal component.
@@ -75,15 +75,16 @@ struct PdfFit {
 // First-harmonic ellipse of the (p1, p2) orbit.
 struct Ellipse {
   bool valid = false;
-  double semi_major = kNaN;      // m/s²
-  double semi_minor = kNaN;      // m/s²
+  double semi_major = kNaN;       // m/s²
+  double semi_minor = kNaN;       // m/s²
   double orientation_deg = kNaN;  // of the major axis in the (p1, p2) plane, (-90, 90]
 };
 
 struct Features {
   bool dormant = true;
-  double activity_ratio = kNaN;           // max(σx/σz, σy/σz), eq. (9)
-  Eigen::Vector3d gravity = Eigen::Vector3d::Constant(kNaN);  // DC vector (whole periods when running)
+  double activity_ratio = kNaN;  // max(σx/σz, σy/σz), eq. (9)
+  Eigen::Vector3d gravity =
+      Eigen::Vector3d::Constant(kNaN);  // DC vector (whole periods when running)
   std::array<AxisStatistics, kAxes> axis{};
   SineFit sine{};
   double trimmed_periods = kNaN;  // whole periods kept by periodicity trimming
@@ -95,7 +96,7 @@ struct Features {
   std::array<double, kAxes> pc_amplitude_std{kNaN, kNaN, kNaN};
   OrbitType orbit_type = OrbitType::dormant;
   bool phi_g_valid = false;
-  double phi_g_deg = kNaN;       // major axis from +x towards +y, (-90, 90]
+  double phi_g_deg = kNaN;  // major axis from +x towards +y, (-90, 90]
   std::array<SpectralPeak, 2> spectral{};
   std::array<PdfFit, 2> pdf{};
   Ellipse efd{};

@@ -14,10 +14,10 @@ inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 using Samples = Eigen::Matrix<double, kAxes, Eigen::Dynamic, Eigen::RowMajor>;
 
 struct Frame {
-  Samples samples;                      // m/s², 3 × N (rows x, y, z)
-  double sample_rate_hz = 2048.0;       // the frame's actual (measured) sample rate
-  std::int64_t start_time_ns = 0;       // timestamp of the first sample
-  double temperature_c = kNaN;          // mean chip temperature over the frame
+  Samples samples;                 // m/s², 3 × N (rows x, y, z)
+  double sample_rate_hz = 2048.0;  // the frame's actual (measured) sample rate
+  std::int64_t start_time_ns = 0;  // timestamp of the first sample
+  double temperature_c = kNaN;     // mean chip temperature over the frame
 
   [[nodiscard]] Eigen::Index size() const { return samples.cols(); }
 };

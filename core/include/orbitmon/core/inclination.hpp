@@ -14,7 +14,7 @@ struct InclinationConfig {
   double g_local_m_s2 = 9.81;
   double warning_deg = 0.3;
   double alarm_deg = 0.45;
-  double hysteresis_deg = 0.05;   // a raised level clears only below threshold − hysteresis
+  double hysteresis_deg = 0.05;       // a raised level clears only below threshold − hysteresis
   std::uint32_t debounce_frames = 3;  // consecutive reliable frames to raise or to clear
   // The DC estimate is unreliable (flag, no alarm decision) when its 1σ angle uncertainty
   // exceeds this, or when |DC| is off g_L by more than the magnitude tolerance (the machine is

@@ -16,10 +16,10 @@
 namespace orbitmon::core {
 
 struct RegistrationConfig {
-  double g_local_m_s2 = 9.81;            // local gravity g_L (9.80665 is standard gravity)
+  double g_local_m_s2 = 9.81;              // local gravity g_L (9.80665 is standard gravity)
   double magnitude_tolerance_m_s2 = 0.15;  // | |m_DC| − g_L | above this: refused
-  double static_max_std_m_s2 = 0.3;      // a static capture noisier than this was not still
-  double min_samples = 256;              // effective samples averaged, at least
+  double static_max_std_m_s2 = 0.3;        // a static capture noisier than this was not still
+  double min_samples = 256;                // effective samples averaged, at least
 };
 
 // The DC part of a capture: what a registration needs.
@@ -52,10 +52,10 @@ struct RegistrationResult {
   RegistrationError error = RegistrationError::non_finite;
   std::string reason;  // one sentence for the technician when refused
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // maps the measured DC vector to +x
-  double rotation_deg = kNaN;      // how far the module was from level
-  double angle_std_deg = kNaN;     // 1σ uncertainty of the gravity direction (both tilt axes)
-  double noise_m_s2 = kNaN;        // RMS per-sample noise of the capture
-  double magnitude_m_s2 = kNaN;    // |DC|
+  double rotation_deg = kNaN;                              // how far the module was from level
+  double angle_std_deg = kNaN;   // 1σ uncertainty of the gravity direction (both tilt axes)
+  double noise_m_s2 = kNaN;      // RMS per-sample noise of the capture
+  double magnitude_m_s2 = kNaN;  // |DC|
   [[nodiscard]] bool ok() const { return error == RegistrationError::none; }
 };
 

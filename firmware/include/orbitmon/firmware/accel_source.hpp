@@ -19,11 +19,11 @@ struct RawAccel {
 };
 
 struct FifoRead {
-  std::size_t samples = 0;      // samples written to the output span, oldest first
-  bool overflow = false;        // the FIFO overflowed since the last read: data lost, FIFO reset
-  bool misaligned = false;      // record framing was lost: FIFO reset, data since discarded
-  bool saturated = false;       // a sample in this batch sits at ±full scale
-  bool sensor_fault = false;    // the chip is not answering or not configured (yet)
+  std::size_t samples = 0;        // samples written to the output span, oldest first
+  bool overflow = false;          // the FIFO overflowed since the last read: data lost, FIFO reset
+  bool misaligned = false;        // record framing was lost: FIFO reset, data since discarded
+  bool saturated = false;         // a sample in this batch sits at ±full scale
+  bool sensor_fault = false;      // the chip is not answering or not configured (yet)
   std::int64_t read_time_ns = 0;  // Clock::now_ns() when the FIFO count was read
 };
 

@@ -11,9 +11,9 @@ namespace orbitmon::firmware {
 
 enum class BusError : std::uint8_t {
   none = 0,
-  io,       // the transfer failed (ioctl error, short transfer)
-  nack,     // I2C: no acknowledge (chip absent or busy)
-  closed,   // the device node is not open
+  io,      // the transfer failed (ioctl error, short transfer)
+  nack,    // I2C: no acknowledge (chip absent or busy)
+  closed,  // the device node is not open
 };
 
 [[nodiscard]] std::string_view to_string(BusError e) noexcept;

@@ -14,10 +14,10 @@ struct OrbitTruth {
   Eigen::Index samples = 2048;
   double sample_rate_hz = 2048.0;
   double frequency_hz = 15.37;
-  double semi_major = 40.0;      // A1, m/s², along the major axis
-  double semi_minor = 0.1;       // A2, m/s², along the minor axis (quarter period behind)
-  double phi_g_deg = 30.0;       // major axis from +x towards +y
-  double phase_rad = 0.3;        // of the major-axis motion at t = 0
+  double semi_major = 40.0;  // A1, m/s², along the major axis
+  double semi_minor = 0.1;   // A2, m/s², along the minor axis (quarter period behind)
+  double phi_g_deg = 30.0;   // major axis from +x towards +y
+  double phase_rad = 0.3;    // of the major-axis motion at t = 0
   Eigen::Vector3d gravity{9.81, 0.0, 0.0};
   Eigen::Vector3d noise_std{1.0, 1.0, 1.0};  // white Gaussian, per axis
   // Time of sample k is k / fs (the frame's own start); the analysis centres it itself.

@@ -1,17 +1,18 @@
-#include "temp_dir.hpp"
+#include "test_dir.hpp"
 
-#include <cstdlib>
+#include <stdlib.h>
+
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
 #include <system_error>
 #include <vector>
 
-namespace orbitmon::firmware::testing {
+namespace orbitmon::testing {
 
-TempDir::TempDir() {
+TempDir::TempDir(std::string_view prefix) {
   const std::string pattern =
-      (std::filesystem::temp_directory_path() / "orbitmon-state-test-XXXXXX").string();
+      (std::filesystem::temp_directory_path() / (std::string(prefix) + "-XXXXXX")).string();
   std::vector<char> buffer(pattern.begin(), pattern.end());
   buffer.push_back('\0');
   if (::mkdtemp(buffer.data()) == nullptr) throw std::runtime_error("mkdtemp failed: " + pattern);
@@ -21,6 +22,12 @@ TempDir::TempDir() {
 TempDir::~TempDir() {
   std::error_code ec;
   std::filesystem::remove_all(path_, ec);
+}
+
+std::string TempDir::write(std::string_view name, std::string_view content) const {
+  const std::filesystem::path file = path_ / std::string(name);
+  write_file(file, content);
+  return file.string();
 }
 
 std::string read_file(const std::filesystem::path& path) {
@@ -36,4 +43,4 @@ void write_file(const std::filesystem::path& path, std::string_view content) {
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
-}  // namespace orbitmon::firmware::testing
+}  // namespace orbitmon::testing
