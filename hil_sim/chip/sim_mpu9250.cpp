@@ -50,29 +50,33 @@ std::string_view SimMpu9250::name() const noexcept {
 
 // --- bus ---------------------------------------------------------------------------------
 
-BusError SimMpu9250::read(std::uint8_t reg_addr, std::uint8_t* data, std::size_t n) noexcept {
+bool SimMpu9250::start_transfer(std::uint8_t reg_addr) noexcept {
   ++stats_.transfers;
   advance();
-  const auto fail = [this](BusError e) {
-    ++stats_.failed_transfers;
-    return e;
-  };
-  if (reg_addr > 0x7F) {
-    ++stats_.bad_addresses;
-    return fail(BusError::io);
-  }
+  if (reg_addr <= 0x7F) return true;
+  ++stats_.bad_addresses;  // the read flag (bit 7) is the bus adapter's job, not the caller's
+  return false;
+}
+
+BusError SimMpu9250::failed(BusError e) noexcept {
+  ++stats_.failed_transfers;
+  return e;
+}
+
+BusError SimMpu9250::read(std::uint8_t reg_addr, std::uint8_t* data, std::size_t n) noexcept {
+  if (!start_transfer(reg_addr)) return failed(BusError::io);
   if (const BusError e = injected_failure(); e != BusError::none) {
     // A FIFO burst cut off midway has already popped what was clocked out.
     if (reg_addr == address(Register::FIFO_R_W) && present_) {
       for (std::size_t i = 0; i < n / 2; ++i) (void)read_byte(reg_addr);
     }
-    return fail(e);
+    return failed(e);
   }
   const bool spi = options_.flavor == SimBusFlavor::spi;
-  if (!spi && (!present_ || i2c_disabled_)) return fail(BusError::nack);
+  if (!spi && (!present_ || i2c_disabled_)) return failed(BusError::nack);
   if (!spi && n > options_.i2c_max_read_bytes) {
     ++stats_.oversize_reads;
-    return fail(BusError::io);
+    return failed(BusError::io);
   }
   if (spi && (!present_ || (fast_clock_ && !fast_readable(reg_addr, n)))) {
     if (present_) ++stats_.clock_violations;
@@ -90,19 +94,10 @@ BusError SimMpu9250::read(std::uint8_t reg_addr, std::uint8_t* data, std::size_t
 }
 
 BusError SimMpu9250::write(std::uint8_t reg_addr, std::uint8_t value) noexcept {
-  ++stats_.transfers;
-  advance();
-  const auto fail = [this](BusError e) {
-    ++stats_.failed_transfers;
-    return e;
-  };
-  if (reg_addr > 0x7F) {
-    ++stats_.bad_addresses;
-    return fail(BusError::io);
-  }
-  if (const BusError e = injected_failure(); e != BusError::none) return fail(e);
+  if (!start_transfer(reg_addr)) return failed(BusError::io);
+  if (const BusError e = injected_failure(); e != BusError::none) return failed(e);
   const bool spi = options_.flavor == SimBusFlavor::spi;
-  if (!spi && (!present_ || i2c_disabled_)) return fail(BusError::nack);
+  if (!spi && (!present_ || i2c_disabled_)) return failed(BusError::nack);
   if (spi && !present_) return BusError::none;
   if (spi && fast_clock_) {  // writes are only specified up to 1 MHz: the chip may take garbage
     ++stats_.clock_violations;

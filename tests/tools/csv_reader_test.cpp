@@ -10,6 +10,7 @@
 #include <string>
 
 #include "input_error.hpp"
+#include "input_error_of.hpp"
 #include "temp_dir.hpp"
 
 namespace orbitctl {
@@ -22,13 +23,7 @@ CsvData parse(const std::string& text) {
 
 // The message parse() throws for `text` (fails the test if it does not throw).
 std::string error_of(const std::string& text) {
-  try {
-    (void)parse(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no error for:\n" << text;
-  return {};
+  return testing::input_error_of([&] { (void)parse(text); }, text);
 }
 
 TEST(CsvReader, ReadsCalibratedFile) {

@@ -8,8 +8,10 @@
 #include <functional>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "input_error.hpp"
+#include "input_error_of.hpp"
 
 namespace orbitctl {
 namespace {
@@ -31,13 +33,7 @@ CsvData make_data(std::size_t rows, double fs,
 
 template <typename F>
 std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no error";
-  return {};
+  return testing::input_error_of(std::forward<F>(f));
 }
 
 TEST(OrbitctlFrameBuilder, MeasuresTheRateFromTheMeanSpacing) {

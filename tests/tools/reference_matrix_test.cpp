@@ -9,6 +9,7 @@
 #include <string>
 
 #include "input_error.hpp"
+#include "input_error_of.hpp"
 #include "temp_dir.hpp"
 
 namespace orbitctl {
@@ -20,13 +21,7 @@ ReferenceMatrix parse(const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    (void)parse(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no error for:\n" << text;
-  return {};
+  return testing::input_error_of([&] { (void)parse(text); }, text);
 }
 
 const std::string kPaper =

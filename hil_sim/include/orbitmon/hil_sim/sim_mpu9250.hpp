@@ -100,6 +100,9 @@ class SimMpu9250 final : public firmware::RegisterBus {
   void write_byte(std::uint8_t addr, std::uint8_t value) noexcept;
   // Failure checks common to reads and writes; none() if the transfer may proceed.
   firmware::BusError injected_failure() noexcept;
+  // Every transfer: count it, bring the chip up to now; false (counted) for an address > 0x7F.
+  bool start_transfer(std::uint8_t reg_addr) noexcept;
+  firmware::BusError failed(firmware::BusError e) noexcept;  // counts a failed transfer
   [[nodiscard]] bool fast_readable(std::uint8_t reg, std::size_t n) const noexcept;
 
   [[nodiscard]] std::int64_t chip_time_ns(std::int64_t true_ns) const noexcept;
