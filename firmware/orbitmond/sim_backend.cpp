@@ -71,6 +71,7 @@ class SimSensorBackend final : public firmware::SensorBackend {
   std::int64_t origin_ns() const noexcept override { return origin_ns_; }
 
   bool virtual_time() const noexcept override { return virtual_ != nullptr; }
+  bool wall_paced() const noexcept override { return !virtual_ || paced_; }
   void frames_consumed_until(std::int64_t t_ns) noexcept override { raise_horizon(t_ns); }
   void processing_idle() noexcept override {
     if (virtual_) raise_horizon(virtual_->now_ns());

@@ -25,7 +25,8 @@ ProcessingThread::ProcessingThread(FramePool& pool, SensorBackend& backend,
       snapshot_(snapshot),
       processor_(state, thresholds),
       features_out_(features_out),
-      end_ns_(end_ns) {}
+      end_ns_(end_ns),
+      count_delays_(backend.wall_paced()) {}
 
 ProcessingThread::~ProcessingThread() {
   stop_after_drain();
@@ -112,6 +113,7 @@ bool ProcessingThread::handle_one() noexcept {
   if (frame == nullptr) return false;
   taken_.fetch_add(1, kRelaxed);
   const std::int64_t end = frame_end_ns(frame->frame);
+  const std::int64_t duration = end - frame->frame.start_time_ns;
   if (end_ns_ && end > *end_ns_) {
     pool_.release(frame);
     after_end_.fetch_add(1, kRelaxed);
@@ -125,6 +127,7 @@ bool ProcessingThread::handle_one() noexcept {
     processor_.set_capture_stage(accumulator_.stage());
   }
   snapshot_.publish(out);
+  note_publication(end, duration);
   processed_.fetch_add(1, kRelaxed);
   if (features_out_ != nullptr && !features_out_failed_.load(kRelaxed)) {
     try {
@@ -135,6 +138,15 @@ bool ProcessingThread::handle_one() noexcept {
   }
   backend_.frames_consumed_until(end);
   return true;
+}
+
+void ProcessingThread::note_publication(std::int64_t frame_end_ns,
+                                        std::int64_t frame_duration_ns) noexcept {
+  if (!count_delays_) return;  // virtual time as fast as the CPU allows: no wall-time meaning
+  const std::int64_t delay = backend_.clock().now_ns() - frame_end_ns;
+  if (delay > max_delay_ns_.load(kRelaxed)) max_delay_ns_.store(delay, kRelaxed);
+  // Published this late, the value may be replaced by the next one in under half a frame.
+  if (2 * delay > frame_duration_ns) published_late_.fetch_add(1, kRelaxed);
 }
 
 void ProcessingThread::thread_main() noexcept {

@@ -62,6 +62,17 @@ class ProcessingThread {
   [[nodiscard]] bool features_out_failed() const noexcept {
     return features_out_failed_.load(kRelaxed);
   }
+  // Frames whose result was published more than half a frame after the frame ended (on the
+  // backend's clock), and the longest such delay: the processing thread was held up. While it
+  // stays 0 every value stays published for more than half a frame, so a PLC polling twice per
+  // frame sees every frame_counter value (docs/plc-integration.md). Not counted in virtual time
+  // run as fast as the CPU allows (no --speed), where delays say nothing about wall time.
+  [[nodiscard]] std::uint64_t frames_published_late() const noexcept {
+    return published_late_.load(kRelaxed);
+  }
+  [[nodiscard]] std::int64_t max_publication_delay_ns() const noexcept {
+    return max_delay_ns_.load(kRelaxed);
+  }
   // Threshold requests not applied for want of memory (the old settings stayed in force).
   [[nodiscard]] std::uint64_t threshold_failures() const noexcept {
     return threshold_failures_.load(kRelaxed);
@@ -72,6 +83,7 @@ class ProcessingThread {
   void thread_main() noexcept;
   // Takes and handles one frame; false when the pool was empty.
   bool handle_one() noexcept;
+  void note_publication(std::int64_t frame_end_ns, std::int64_t frame_duration_ns) noexcept;
   void apply_requests();
 
   FramePool& pool_;
@@ -80,6 +92,7 @@ class ProcessingThread {
   Processor processor_;
   FeaturesJsonlWriter* features_out_;
   std::optional<std::int64_t> end_ns_;
+  bool count_delays_;  // backend_.wall_paced()
 
   std::mutex requests_mutex_;
   std::optional<core::Thresholds> pending_thresholds_;
@@ -99,6 +112,8 @@ class ProcessingThread {
   std::atomic<std::uint64_t> after_end_{0};
   std::atomic<bool> features_out_failed_{false};
   std::atomic<std::uint64_t> threshold_failures_{0};
+  std::atomic<std::uint64_t> published_late_{0};
+  std::atomic<std::int64_t> max_delay_ns_{0};  // written by the processing thread only
   std::thread thread_;
 };
 

@@ -32,6 +32,9 @@ class SensorBackend {
   // shutdown. Time may run ahead of processing by less than the frame pool holds, so pacing never
   // drops a frame — and never changes a result, which depends on virtual time alone.
   [[nodiscard]] virtual bool virtual_time() const noexcept { return false; }
+  // Time runs in step with the wall clock (real time, or virtual time paced by --speed), so how
+  // late a result is published means something to a polling client.
+  [[nodiscard]] virtual bool wall_paced() const noexcept { return true; }
   virtual void frames_consumed_until(std::int64_t t_ns) noexcept { (void)t_ns; }
   virtual void processing_idle() noexcept {}
   virtual void limit_time_to(std::int64_t t_ns) noexcept { (void)t_ns; }

@@ -229,6 +229,7 @@ int Service::run() {
     }
     if (t >= next_status) {
       notifier_.status(status_line(now));
+      report_late_publications();
       const AcquisitionStats a = acquisition_->counters().snapshot();
       spdlog::debug(
           "acquisition: {} frames, {} dropped, {} FIFO overflows, {} missed deadlines, "
@@ -240,6 +241,19 @@ int Service::run() {
   }
   shut_down(reason);
   return 0;
+}
+
+// At most once per status period: an overloaded CPU would otherwise log every frame.
+void Service::report_late_publications() {
+  const std::uint64_t late = processing_->frames_published_late();
+  if (late == late_publications_seen_) return;
+  spdlog::warn(
+      "{} result{} published more than half a frame after the frame ended ({} since start, "
+      "longest delay {} ms): the processing thread was held up, and a PLC polling twice per "
+      "frame may have missed a frame_counter value",
+      late - late_publications_seen_, late - late_publications_seen_ == 1 ? "" : "s", late,
+      processing_->max_publication_delay_ns() / 1'000'000);
+  late_publications_seen_ = late;
 }
 
 bool Service::run_finished() const {
@@ -335,6 +349,7 @@ modbus_map::DeviceCounters Service::device_counters() const {
   c.resyncs = d.counters[DriverCounter::resync];
   c.chip_resets = d.counters[DriverCounter::full_reset];
   c.state_saves = keeper_.saves();
+  c.frames_published_late = processing_->frames_published_late();
   const std::int64_t up = backend_->clock().now_ns() - backend_->origin_ns();
   c.uptime_s = up > 0 ? static_cast<std::uint64_t>(up / 1'000'000'000) : 0;
   return c;
@@ -460,6 +475,8 @@ void Service::flush_state() {
 void Service::shut_down(const std::string& reason) {
   notifier_.stopping("stopping: " + reason);
   spdlog::info("stopping: {}", reason);
+  // Before release_time(): the frames drained after it run ahead of any pace.
+  const std::uint64_t published_late = processing_->frames_published_late();
   // The Modbus server first (closes its sockets) before the data sources go.
   server_->stop();
   backend_->release_time();
@@ -473,8 +490,10 @@ void Service::shut_down(const std::string& reason) {
   }
   flush_state();
   const AcquisitionStats a = acquisition_->counters().snapshot();
-  spdlog::info("stopped: {} frames processed, {} dropped by acquisition, {} FIFO overflows",
-               processing_->frames_processed(), a.frames_dropped, a.fifo_overflows);
+  spdlog::info(
+      "stopped: {} frames processed, {} dropped by acquisition, {} FIFO overflows, {} published "
+      "late",
+      processing_->frames_processed(), a.frames_dropped, a.fifo_overflows, published_late);
 }
 
 }  // namespace orbitmon::firmware

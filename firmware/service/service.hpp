@@ -83,6 +83,7 @@ class Service final : private CommissioningPort {
   [[nodiscard]] modbus_map::DeviceCounters device_counters() const;
   [[nodiscard]] std::string state_summary() const;
   void report_changes(const modbus_map::PublishedFeatures& now);
+  void report_late_publications();
   void report_driver();
   [[nodiscard]] bool healthy();
   [[nodiscard]] std::string status_line(const modbus_map::PublishedFeatures& p) const;
@@ -119,6 +120,7 @@ class Service final : private CommissioningPort {
   std::uint64_t last_wakeups_ = 0;
   bool features_out_error_reported_ = false;
   std::uint64_t threshold_failures_seen_ = 0;  // processing_->threshold_failures() logged
+  std::uint64_t late_publications_seen_ = 0;   // processing_->frames_published_late() logged
 };
 
 }  // namespace orbitmon::firmware

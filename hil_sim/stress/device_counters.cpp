@@ -23,6 +23,7 @@ std::optional<DeviceCounters> read_counters(runner::ModbusConnection& link) {
   c.connections_refused = u("connections_refused");
   c.writes_refused = u("writes_refused");
   c.connections_active = u("connections_active");
+  c.frames_published_late = u("frames_published_late");
   return c;
 }
 

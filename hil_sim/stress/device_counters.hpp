@@ -25,6 +25,7 @@ struct DeviceCounters {
   std::uint32_t connections_refused = 0;
   std::uint32_t writes_refused = 0;
   std::uint32_t connections_active = 0;
+  std::uint32_t frames_published_late = 0;  // more than half a frame after the frame's end
 };
 
 // nullopt if the read fails (link.last_error() says why).

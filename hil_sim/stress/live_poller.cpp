@@ -29,7 +29,7 @@ void count_frame(PollerCounts& c, std::uint64_t frame, std::chrono::nanoseconds 
     ++c.gaps;
     const std::uint64_t missed = frame - c.last_frame - 1;
     c.frames_missed += missed;
-    if (span <= frame_time) {
+    if (2 * span <= frame_time) {
       ++c.burst_gaps;
     } else {
       ++(own_wait * 2 > span ? c.late_poll_gaps : c.slow_answer_gaps);

@@ -4,14 +4,16 @@
 // failed, and how the frame counter moved between two answers (+1 steps, repeats, gaps that
 // skipped values, and steps backwards). A failed request reconnects at the next cycle.
 //
-// A gap is only the device's fault if the poller looked often enough to see every value. Each
-// value stays published for one frame's wall time T (1 s / --speed), so a poller whose two
-// answers span more than T (from sending the first request to receiving the second answer) may
-// miss one through no fault of the device's processing: a poll stall. It is split by where the
-// span went: mostly the poller's own wait between an answer and its next request (the poller
-// was late), or mostly the two round trips (slow answers: the network thread or the machine).
-// A gap inside a span of at most T means the device published two values less than a frame
-// apart: a burst, the device's processing catching up.
+// A gap is only the device's fault if the poller looked often enough to see every value. The
+// device publishes frame n's result after frame n ends and counts each result published more
+// than half a frame late (counter frames_published_late); while it counts none, every value stays
+// published for at least half of a frame's wall time T (1 s / --speed). So a poller whose two
+// answers span more than T/2 (from sending the first request to receiving the second answer) may
+// miss one through no fault of the device: a poll stall. It is split by where the span went:
+// mostly the poller's own wait between an answer and its next request (the poller was late), or
+// mostly the two round trips (slow answers: the network thread or the machine). A gap inside a
+// span of at most T/2 means two values were published less than half a frame apart: a burst,
+// which only a result the device counted as late explains.
 
 #include <chrono>
 #include <condition_variable>
@@ -31,10 +33,10 @@ struct PollerCounts {
   std::uint64_t steps = 0;             // +1
   std::uint64_t gaps = 0;              // jumps of more than +1
   std::uint64_t frames_missed = 0;     // the values those gaps skipped
-  std::uint64_t late_poll_gaps = 0;    // span > T, mostly the poller's own wait
-  std::uint64_t slow_answer_gaps = 0;  // span > T, mostly the round trips
+  std::uint64_t late_poll_gaps = 0;    // span > T/2, mostly the poller's own wait
+  std::uint64_t slow_answer_gaps = 0;  // span > T/2, mostly the round trips
   std::uint64_t stall_missed = 0;      // the values those two kinds skipped
-  std::uint64_t burst_gaps = 0;        // span <= T
+  std::uint64_t burst_gaps = 0;        // span <= T/2
   double max_span_ms = 0.0;            // longest span between two answers
   std::uint64_t backwards = 0;
   std::uint64_t frames_dropped_bit = 0;  // answers with status bit frames_dropped

@@ -42,9 +42,10 @@ std::string check_soak_options(const SoakOptions& o) {
     e << "--orbitmond " << o.orbitmond.string() << ": no such file";
   } else if (!std::filesystem::is_regular_file(o.scenario)) {
     e << "--scenario " << o.scenario.string() << ": no such file";
-  } else if (o.poll_period_ms && *o.poll_period_ms >= 1000.0 / o.speed) {
-    e << "--poll-period-ms " << *o.poll_period_ms << " is not below a frame (" << 1000.0 / o.speed
-      << " ms of wall time at --speed " << o.speed << "): the pollers would miss frames";
+  } else if (o.poll_period_ms && *o.poll_period_ms >= 500.0 / o.speed) {
+    e << "--poll-period-ms " << *o.poll_period_ms << " is not below half a frame ("
+      << 500.0 / o.speed << " ms of wall time at --speed " << o.speed
+      << "): the pollers would miss frames published on time";
   } else if (o.effective_poll_period_ms() < 0.5) {
     e << "--speed " << o.speed << " needs polls every " << o.effective_poll_period_ms()
       << " ms to see every frame; allowed down to 0.5 ms (lower --speed or set --poll-period-ms)";

@@ -51,7 +51,8 @@ class Soak {
   bool take_sample(std::uint64_t frame);
   void write_csv_row(const Sample& s);
   void judge_growth_checks();
-  void judge_pollers();
+  // `published_late`: the device's frames_published_late at the end (nullopt: unread).
+  void judge_pollers(std::optional<std::uint32_t> published_late);
 
   const SoakOptions& o_;
   std::ostream& out_;
@@ -112,7 +113,8 @@ void Soak::write_csv_row(const Sample& s) {
        << "," << c.frames_processed << "," << s.stats.rss_kib << "," << s.stats.anon_kib << ","
        << s.stats.hwm_kib << "," << s.stats.fds << "," << s.stats.threads << "," << c.frames_dropped
        << "," << c.fifo_overflows << "," << c.missed_deadlines << "," << c.state_saves << ","
-       << c.modbus_requests << "," << c.connections_active << "\n";
+       << c.modbus_requests << "," << c.connections_active << "," << c.frames_published_late
+       << "\n";
   csv_.flush();
 }
 
@@ -140,12 +142,13 @@ void Soak::judge_growth_checks() {
        << " KiB at the end\n";
 }
 
-void Soak::judge_pollers() {
+void Soak::judge_pollers(std::optional<std::uint32_t> published_late) {
   std::uint64_t failures = 0;
   std::uint64_t late_poll_gaps = 0;
   std::uint64_t slow_answer_gaps = 0;
   std::uint64_t stall_missed = 0;
   std::uint64_t burst_gaps = 0;
+  std::uint64_t most_bursts = 0;  // of one poller
   double max_span_ms = 0.0;
   double max_latency_ms = 0.0;
   std::uint64_t backwards = 0;
@@ -158,6 +161,7 @@ void Soak::judge_pollers() {
     slow_answer_gaps += c.slow_answer_gaps;
     stall_missed += c.stall_missed;
     burst_gaps += c.burst_gaps;
+    most_bursts = std::max(most_bursts, c.burst_gaps);
     max_span_ms = std::max(max_span_ms, c.max_span_ms);
     max_latency_ms = std::max(max_latency_ms, c.max_latency_ms);
     backwards += c.backwards;
@@ -171,16 +175,30 @@ void Soak::judge_pollers() {
     if (!c.first_error.empty()) d << ", first error: " << c.first_error;
   }
   check(failures == 0, "poll_failures", std::to_string(failures) + " failed requests" + d.str());
-  // A gap in a burst, or a step backwards, is the device's processing. Gaps in poll stalls are
-  // the poller or the machine: reported, and the device's side judged by its own counters
-  // (frame_count, dropped_frames); the server's responsiveness has its bound in orbit-netfuzz
-  // (p99 < 5 ms under attack), here only its latencies are shown.
+  // The device steps its frame counter by one per frame. A poller sees a subset: a gap in a poll
+  // stall is the poller or the machine (reported; the device's side is judged by its own
+  // counters: frame_count, dropped_frames; the server's responsiveness has its bound in
+  // orbit-netfuzz, p99 < 5 ms under attack). A gap in a burst needs a value replaced in under
+  // half a frame, which only a result published late does: each poller may see at most as many
+  // bursts as the device counted late results (every poller may see the same one). Any other
+  // burst, or a step backwards, is a counter that did not step by one.
   std::ostringstream frame_time;
   frame_time << std::setprecision(3) << 1e3 / o_.speed;
-  check(burst_gaps == 0 && backwards == 0, "frame_counter_continuous",
-        "no poller that looked at least once per frame (" + frame_time.str() +
-            " ms wall) missed a frame counter value: " + std::to_string(burst_gaps) +
-            " gaps in bursts, " + std::to_string(backwards) + " steps backwards");
+  const std::uint64_t late = published_late.value_or(0);
+  check(published_late && most_bursts <= late && backwards == 0, "frame_counter_continuous",
+        std::to_string(burst_gaps) + " gaps within half a frame (" + frame_time.str() +
+            " ms wall per frame; at most " + std::to_string(most_bursts) + " for one poller), " +
+            (published_late ? std::to_string(late) : std::string("unread")) +
+            " results the device counted as published late (frames_published_late) to explain "
+            "them, " +
+            std::to_string(backwards) + " steps backwards");
+  if (late > 0) {
+    out_ << "INFO  frames_published_late: " << late
+         << " results published more than half a frame after their frame ended (the processing "
+            "thread held up; at --speed "
+         << o_.speed << " half a frame is " << std::setprecision(3) << 500.0 / o_.speed
+         << " ms of wall time; the daemon's log names the longest delay)\n";
+  }
   if (late_poll_gaps + slow_answer_gaps > 0) {
     std::ostringstream s;
     s << std::setprecision(4) << "INFO  poll_stalls: " << late_poll_gaps + slow_answer_gaps
@@ -201,7 +219,8 @@ bool Soak::run() {
     if (!csv_) throw std::runtime_error("cannot write --csv " + o_.csv);
     csv_ << "wall_s,frame,uptime_s,frames_processed,rss_kib,rss_anon_kib,hwm_kib,fds,threads,"
             "frames_dropped,"
-            "fifo_overflows,missed_deadlines,state_saves,modbus_requests,connections_active\n";
+            "fifo_overflows,missed_deadlines,state_saves,modbus_requests,connections_active,"
+            "frames_published_late\n";
   }
   DaemonSetup setup;
   setup.orbitmond = o_.orbitmond;
@@ -288,7 +307,8 @@ bool Soak::run() {
   check(
       status == 0, "sigterm_exit",
       status ? "exit status " + std::to_string(*status) : std::string("did not stop within 15 s"));
-  judge_pollers();
+  judge_pollers(final_counters ? std::optional(final_counters->frames_published_late)
+                               : std::nullopt);
   if (final_counters) {
     const DeviceCounters& c = *final_counters;
     const long lag = static_cast<long>(c.uptime_s) - static_cast<long>(c.frames_processed);

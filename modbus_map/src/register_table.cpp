@@ -380,6 +380,11 @@ class Table {
     }
     num("connections_active", RegType::u16, "", "Open Modbus TCP connections now.",
         [](const DeviceView& v) { return static_cast<double>(v.server.connections_active); });
+    // Appended after the block's first layout so no address moved (map_version unchanged).
+    num("frames_published_late", RegType::u32, "",
+        "Results published more than half a frame after their frame ended (processing held "
+        "up); while 0, polling twice per frame sees every frame_counter value.",
+        [](const DeviceView& v) { return low32(v.device.frames_published_late); });
   }
 
   void build_config() {

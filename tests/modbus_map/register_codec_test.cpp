@@ -127,6 +127,7 @@ DeviceView known_view(WordOrder order) {
   v.frame_age_ms = 70000;
   v.device.uptime_s = 123456;
   v.server.connections_active = 3;
+  v.device.frames_published_late = 0x1'0000'0009ull;  // low 32 bits again
   v.commissioning.last_written.command = 1;
   v.commissioning.last_written.args[0] = 4;
   v.commissioning.last_written.seq = 77;
@@ -159,6 +160,7 @@ TEST(RegisterCodec, EncodedViewDecodesBackByName) {
     EXPECT_TRUE(std::isnan(read_number(regs, "kurtosis_x", order))) << "NaN stays NaN";
     EXPECT_EQ(read_number(regs, "uptime_s", order), 123456.0);
     EXPECT_EQ(read_number(regs, "connections_active", order), 3.0);
+    EXPECT_EQ(read_number(regs, "frames_published_late", order), 9.0);
     EXPECT_EQ(read_number(regs, "command", order), 1.0);
     EXPECT_EQ(read_number(regs, "command_arg0", order), 4.0);
     EXPECT_EQ(read_number(regs, "command_seq", order), 77.0);

@@ -34,6 +34,7 @@ add_executable(commissioning_tests
   commissioning_handshake_test.cpp
   commissioning_registration_test.cpp
   commissioning_thread_test.cpp
+  processing_thread_delay_test.cpp
   service_link_server_test.cpp
   service_link_test.cpp
 )

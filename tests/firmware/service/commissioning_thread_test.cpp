@@ -8,33 +8,13 @@
 
 #include "commissioning_bench.hpp"
 #include "orbitmon/firmware/frame_pool.hpp"
+#include "pool_only_backend.hpp"
 #include "service/processing_thread.hpp"
-#include "service/sensor_backend.hpp"
 
 namespace orbitmon::firmware::testing {
 namespace {
 
 using namespace std::chrono_literals;
-
-class SilentSource final : public AccelSource {
- public:
-  FifoRead service(std::span<RawAccel>) noexcept override { return {}; }
-  [[nodiscard]] double nominal_rate_hz() const noexcept override { return 4000.0; }
-};
-
-// Only what the processing thread uses: frames come straight from the test into the pool.
-class PoolOnlyBackend final : public SensorBackend {
- public:
-  Clock& clock() noexcept override { return clock_; }
-  AccelSource& source() noexcept override { return source_; }
-  [[nodiscard]] DriverStatus driver_status() const noexcept override { return {}; }
-  [[nodiscard]] std::string description() const override { return "test frames"; }
-  [[nodiscard]] std::int64_t origin_ns() const noexcept override { return 0; }
-
- private:
-  MonotonicClock clock_;
-  SilentSource source_;
-};
 
 class CaptureThread : public ::testing::Test {
  protected:

@@ -86,10 +86,10 @@ TEST(CommandCycle, AlternatesAnAlarmLimitAndAnAnalysisThresholdBothWritableF32) 
   EXPECT_EQ(prefixes, (std::set<std::string>{"analysis", "inclination"}));
 }
 
-// A skipped value is the device's doing only if the poller's two answers were at most a frame
-// apart (the value must have been published for less than a frame): a burst. Otherwise a poll
-// stall, blamed on the poller when its own wait was the larger part of the span, else on slow
-// answers.
+// A skipped value needs a late publication by the device only if the poller's two answers were
+// at most half a frame apart (a value on time stays published at least that long): a burst.
+// Otherwise a poll stall, blamed on the poller when its own wait was the larger part of the span,
+// else on slow answers.
 TEST(LivePollerCounts, TellsLatePollsSlowAnswersAndBurstsApart) {
   using std::chrono::milliseconds;
   const milliseconds frame{25};
@@ -103,9 +103,9 @@ TEST(LivePollerCounts, TellsLatePollsSlowAnswersAndBurstsApart) {
   answer(7, 0, 0);
   answer(7, 3, 2);     // repeat
   answer(8, 3, 2);     // +1
-  answer(10, 40, 30);  // one value missed in 40 ms, 30 of them the poller's own wait: late
-  answer(12, 40, 5);   // one missed, 35 ms in the round trips: slow answers
-  answer(15, 25, 20);  // two missed inside exactly one frame time: a burst
+  answer(10, 13, 10);  // one value missed in 13 ms (over half a frame), 10 of them waiting: late
+  answer(12, 13, 5);   // one missed, 8 ms in the round trips: slow answers
+  answer(15, 12, 9);   // two missed inside 12 ms, under half a frame: a burst
   answer(14, 3, 2);    // backwards
   EXPECT_EQ(c.first_frame, 7u);
   EXPECT_EQ(c.last_frame, 14u);
@@ -183,8 +183,9 @@ TEST(SoakOptions, RefusesWhatCannotBeJudged) {
             std::string::npos)
       << check_soak_options(few);
   SoakOptions slow = o;
-  slow.poll_period_ms = 30.0;  // a frame is 25 ms at speed 40
-  EXPECT_NE(check_soak_options(slow).find("is not below a frame"), std::string::npos);
+  slow.poll_period_ms = 12.5;  // a frame is 25 ms at speed 40
+  EXPECT_NE(check_soak_options(slow).find("is not below half a frame"), std::string::npos)
+      << check_soak_options(slow);
   SoakOptions missing = o;
   missing.orbitmond = "/nonexistent/orbitmond";
   EXPECT_NE(check_soak_options(missing).find("no such file"), std::string::npos);

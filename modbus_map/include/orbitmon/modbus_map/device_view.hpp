@@ -25,6 +25,8 @@ struct DeviceCounters {
   std::uint64_t missing_samples = 0;   // 2048 Hz samples without chip data (NaN)
   std::uint64_t state_saves = 0;       // successful device-state saves since start
   std::uint64_t uptime_s = 0;
+  // Results published more than half a frame after their frame ended (processing held up).
+  std::uint64_t frames_published_late = 0;
 };
 
 // Server-side counters, kept by the network thread.
