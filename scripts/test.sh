@@ -52,7 +52,7 @@ step_tsan() {
 }
 
 step_fuzz() {
-  bash scripts/fuzz.sh
+  bash scripts/fuzz.sh --parallel "$jobs"
 }
 
 step_armhf() {

@@ -3,6 +3,7 @@
 # daemon set-up, PLC pollers, the command cycle, the Modbus/TCP frame mutator and the judges.
 find_package(Threads REQUIRED)
 add_library(orbitmon_stress STATIC
+  burst_attribution.cpp
   command_cycle.cpp
   device_counters.cpp
   frame_mutator.cpp

@@ -19,7 +19,7 @@ constexpr std::chrono::milliseconds kResponseTimeout{1000};
 }  // namespace
 
 void count_frame(PollerCounts& c, std::uint64_t frame, std::chrono::nanoseconds span,
-                 std::chrono::nanoseconds own_wait, std::chrono::nanoseconds frame_time) noexcept {
+                 std::chrono::nanoseconds own_wait, std::chrono::nanoseconds frame_time) {
   if (frame == 0) return;  // nothing published yet
   if (c.first_frame == 0) {
     c.first_frame = frame;
@@ -31,6 +31,7 @@ void count_frame(PollerCounts& c, std::uint64_t frame, std::chrono::nanoseconds 
     c.frames_missed += missed;
     if (2 * span <= frame_time) {
       ++c.burst_gaps;
+      if (c.burst_frames.size() < PollerCounts::kKeptBursts) c.burst_frames.push_back(frame);
     } else {
       ++(own_wait * 2 > span ? c.late_poll_gaps : c.slow_answer_gaps);
       c.stall_missed += missed;

@@ -21,6 +21,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace orbitmon::hil_sim::stress {
 
@@ -37,7 +38,11 @@ struct PollerCounts {
   std::uint64_t slow_answer_gaps = 0;  // span > T/2, mostly the round trips
   std::uint64_t stall_missed = 0;      // the values those two kinds skipped
   std::uint64_t burst_gaps = 0;        // span <= T/2
-  double max_span_ms = 0.0;            // longest span between two answers
+  // The frame counter value after each burst gap, the first kKeptBursts of them (the soak
+  // matches them with the device's late results in time, burst_attribution.hpp).
+  static constexpr std::size_t kKeptBursts = 256;
+  std::vector<std::uint64_t> burst_frames;
+  double max_span_ms = 0.0;  // longest span between two answers
   std::uint64_t backwards = 0;
   std::uint64_t frames_dropped_bit = 0;  // answers with status bit frames_dropped
   double max_latency_ms = 0.0;
@@ -46,7 +51,7 @@ struct PollerCounts {
 // One answer's frame counter into `c`: `span` as above, from sending the previous answered
 // request; `own_wait` the part of it between receiving that answer and sending this request.
 void count_frame(PollerCounts& c, std::uint64_t frame, std::chrono::nanoseconds span,
-                 std::chrono::nanoseconds own_wait, std::chrono::nanoseconds frame_time) noexcept;
+                 std::chrono::nanoseconds own_wait, std::chrono::nanoseconds frame_time);
 
 class LivePoller {
  public:

@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "burst_attribution.hpp"
 #include "command_cycle.hpp"
 #include "device_counters.hpp"
 #include "growth_check.hpp"
@@ -148,11 +149,16 @@ void Soak::judge_pollers(std::optional<std::uint32_t> published_late) {
   std::uint64_t slow_answer_gaps = 0;
   std::uint64_t stall_missed = 0;
   std::uint64_t burst_gaps = 0;
-  std::uint64_t most_bursts = 0;  // of one poller
+  std::uint64_t unexplained = 0;  // over all pollers
   double max_span_ms = 0.0;
   double max_latency_ms = 0.0;
   std::uint64_t backwards = 0;
   std::uint64_t dropped_bit = 0;
+  std::vector<LateCheckpoint> checkpoints{{0, 0}};
+  for (const Sample& sample : samples_) {
+    checkpoints.push_back({sample.frame, sample.counters.frames_published_late});
+  }
+  checkpoints.push_back({UINT64_MAX, published_late.value_or(checkpoints.back().late)});
   std::ostringstream d;
   for (std::size_t i = 0; i < pollers_.size(); ++i) {
     const PollerCounts c = pollers_[i]->counts();
@@ -161,7 +167,9 @@ void Soak::judge_pollers(std::optional<std::uint32_t> published_late) {
     slow_answer_gaps += c.slow_answer_gaps;
     stall_missed += c.stall_missed;
     burst_gaps += c.burst_gaps;
-    most_bursts = std::max(most_bursts, c.burst_gaps);
+    const std::size_t u = unexplained_bursts(checkpoints, c.burst_frames) +
+                          (c.burst_gaps - c.burst_frames.size());  // beyond those kept
+    unexplained += u;
     max_span_ms = std::max(max_span_ms, c.max_span_ms);
     max_latency_ms = std::max(max_latency_ms, c.max_latency_ms);
     backwards += c.backwards;
@@ -170,8 +178,9 @@ void Soak::judge_pollers(std::optional<std::uint32_t> published_late) {
       << " failed, frames " << c.first_frame << ".." << c.last_frame << ", " << c.steps
       << " +1 steps, " << c.gaps << " gaps (" << c.frames_missed << " frames unseen; "
       << c.late_poll_gaps << " late polls, " << c.slow_answer_gaps << " slow answers, "
-      << c.burst_gaps << " bursts), " << c.backwards << " backwards, max latency "
-      << std::setprecision(3) << c.max_latency_ms << " ms, longest span " << c.max_span_ms << " ms";
+      << c.burst_gaps << " bursts, " << u << " of them unexplained), " << c.backwards
+      << " backwards, max latency " << std::setprecision(3) << c.max_latency_ms
+      << " ms, longest span " << c.max_span_ms << " ms";
     if (!c.first_error.empty()) d << ", first error: " << c.first_error;
   }
   check(failures == 0, "poll_failures", std::to_string(failures) + " failed requests" + d.str());
@@ -179,22 +188,22 @@ void Soak::judge_pollers(std::optional<std::uint32_t> published_late) {
   // stall is the poller or the machine (reported; the device's side is judged by its own
   // counters: frame_count, dropped_frames; the server's responsiveness has its bound in
   // orbit-netfuzz, p99 < 5 ms under attack). A gap in a burst needs a value replaced in under
-  // half a frame, which only a result published late does: each poller may see at most as many
-  // bursts as the device counted late results (every poller may see the same one). Any other
-  // burst, or a step backwards, is a counter that did not step by one.
+  // half a frame, which only a result published late does: each burst must be matched, in time,
+  // with a late result the device counted (burst_attribution.hpp). Any other burst, or a step
+  // backwards, is a counter that did not step by one.
   std::ostringstream frame_time;
   frame_time << std::setprecision(3) << 1e3 / o_.speed;
   const std::uint64_t late = published_late.value_or(0);
-  check(published_late && most_bursts <= late && backwards == 0, "frame_counter_continuous",
+  check(published_late && unexplained == 0 && backwards == 0, "frame_counter_continuous",
         std::to_string(burst_gaps) + " gaps within half a frame (" + frame_time.str() +
-            " ms wall per frame; at most " + std::to_string(most_bursts) + " for one poller), " +
+            " ms wall per frame), " + std::to_string(unexplained) +
+            " of them not explained by a late result of the device near them (" +
             (published_late ? std::to_string(late) : std::string("unread")) +
-            " results the device counted as published late (frames_published_late) to explain "
-            "them, " +
-            std::to_string(backwards) + " steps backwards");
+            " counted in frames_published_late), " + std::to_string(backwards) +
+            " steps backwards");
   if (late > 0) {
-    out_ << "INFO  frames_published_late: " << late
-         << " results published more than half a frame after their frame ended (the processing "
+    out_ << "INFO  frames_published_late " << late
+         << ": results published more than half a frame after their frame ended (the processing "
             "thread held up; at --speed "
          << o_.speed << " half a frame is " << std::setprecision(3) << 500.0 / o_.speed
          << " ms of wall time; the daemon's log names the longest delay)\n";
@@ -203,7 +212,7 @@ void Soak::judge_pollers(std::optional<std::uint32_t> published_late) {
     std::ostringstream s;
     s << std::setprecision(4) << "INFO  poll_stalls: " << late_poll_gaps + slow_answer_gaps
       << " gaps (" << stall_missed << " values unseen) where a poller's two answers spanned "
-      << "more than a frame (longest " << max_span_ms << " ms): " << late_poll_gaps
+      << "more than half a frame (longest " << max_span_ms << " ms): " << late_poll_gaps
       << " with the poller itself late, " << slow_answer_gaps
       << " with slow answers (longest answer " << max_latency_ms << " ms)\n";
     out_ << s.str();

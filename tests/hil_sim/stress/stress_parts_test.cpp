@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <set>
 
+#include "burst_attribution.hpp"
 #include "command_cycle.hpp"
 #include "frame_mutator.hpp"
 #include "growth_check.hpp"
@@ -117,6 +118,28 @@ TEST(LivePollerCounts, TellsLatePollsSlowAnswersAndBurstsApart) {
   EXPECT_EQ(c.stall_missed, 2u);
   EXPECT_EQ(c.burst_gaps, 1u);
   EXPECT_EQ(c.backwards, 1u);
+}
+
+// Checkpoints every 600 frames; the device counted one late result in (600, 1200] and two in
+// (2400, 3000]. A burst is explained only by a late result in its own interval or one either
+// side, and each late result explains one burst of a poller.
+TEST(BurstAttribution, MatchesBurstsWithLateResultsNearThemInTime) {
+  const std::vector<LateCheckpoint> cp = {{0, 0},    {600, 0},  {1200, 1},      {1800, 1},
+                                          {2400, 1}, {3000, 3}, {UINT64_MAX, 3}};
+  EXPECT_EQ(unexplained_bursts(cp, {}), 0u);
+  EXPECT_EQ(unexplained_bursts(cp, {900}), 0u);   // in the late result's interval
+  EXPECT_EQ(unexplained_bursts(cp, {1500}), 0u);  // one interval after it
+  EXPECT_EQ(unexplained_bursts(cp, {300}), 0u);   // one interval before it
+  EXPECT_EQ(unexplained_bursts(cp, {2000}), 0u);  // next to (2400, 3000]
+  EXPECT_EQ(unexplained_bursts(cp, {900, 1000}), 1u) << "one late result, two bursts";
+  EXPECT_EQ(unexplained_bursts(cp, {900, 2500, 2600}), 0u);
+  EXPECT_EQ(unexplained_bursts(cp, {900, 2500, 2600, 2700}), 1u);
+  EXPECT_EQ(unexplained_bursts(cp, {1700, 1750}), 1u) << "the late result of (600, 1200] once";
+  // Greedy in order: the burst at 1300 takes the early late result, leaving (2400, 3000] free.
+  EXPECT_EQ(unexplained_bursts(cp, {1300, 1900, 2000}), 0u);
+  const std::vector<LateCheckpoint> none = {{0, 0}, {600, 0}, {1200, 0}, {UINT64_MAX, 0}};
+  EXPECT_EQ(unexplained_bursts(none, {700}), 1u) << "no late result at all";
+  EXPECT_EQ(unexplained_bursts({{0, 0}, {600, 1}}, {601}), 1u) << "past the last checkpoint";
 }
 
 TEST(FrameMutator, SameSeedSameFramesAndEveryKindAppears) {
