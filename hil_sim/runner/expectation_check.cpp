@@ -493,6 +493,37 @@ std::string commissioning_bits(const LiveValues& v) {
   return s.empty() ? "none" : s;
 }
 
+// For a failed state_intact: how the commissioning bits moved in the polls of one daemon instance
+// and what was done to it, so that a failure seen once (CI) can be told apart afterwards: a bit
+// never set, set late, or set and lost again.
+std::string commissioning_story(const RunRecord& r, int instance) {
+  constexpr int kMaxChanges = 12;
+  std::ostringstream d;
+  d << "; instance " << instance << " polls:";
+  std::string bits;
+  int changes = 0;
+  for (const Poll& p : r.polls) {
+    if (p.instance != instance || !p.ok || p.live.frame_counter == 0) continue;
+    const std::string now = commissioning_bits(p.live);
+    if (now == bits) continue;
+    if (++changes > kMaxChanges) {
+      d << " …";
+      break;
+    }
+    d << " from frame " << p.live.frame_counter << " (wall " << num(p.wall_s, 2) << " s) " << now
+      << ";";
+    bits = now;
+  }
+  d << " actions:";
+  for (const ActionRecord& a : r.actions) {
+    if (a.instance != instance) continue;
+    d << " " << to_string(a.action.kind) << " at " << num(a.action.at_s) << " s ran "
+      << num(a.started_run_s, 2) << ".." << num(a.finished_run_s, 2)
+      << " s: " << (a.outcome.empty() ? "-" : a.outcome) << ";";
+  }
+  return d.str();
+}
+
 CheckResult check_state_intact(const HilExpectation& e, const RunRecord& r) {
   CheckResult out;
   const ActionRecord* kill = nullptr;
@@ -554,6 +585,7 @@ CheckResult check_state_intact(const HilExpectation& e, const RunRecord& r) {
                      : "; one generation newer: a save in flight completed before the power went");
     }
   }
+  if (!ok) d << commissioning_story(r, k);
   out.passed = ok;
   out.detail = d.str();
   return out;

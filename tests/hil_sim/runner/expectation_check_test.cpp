@@ -330,6 +330,19 @@ TEST_F(ExpectationCheck, StateIntactAcrossAKill) {
   const CheckResult lost = check_expectation(e, run_, player_);
   EXPECT_FALSE(lost.passed);
   EXPECT_NE(lost.detail.find("calibrated changed"), std::string::npos) << lost.detail;
+  // A failure tells how the bits moved in the killed instance: here assembly_registered went
+  // away three frames before the kill (frames 28..30 at 4 polls per frame, speed 20).
+  for (Poll& p : run_.polls) {
+    if (p.instance == 1) p.live.status |= bits::calibrated;
+    if (p.instance == 0 && p.live.frame_counter >= 28) p.live.status &= ~bits::assembly_registered;
+  }
+  const CheckResult moved = check_expectation(e, run_, player_);
+  EXPECT_FALSE(moved.passed);
+  EXPECT_NE(moved.detail.find("instance 0 polls: from frame 1 (wall 0.05 s) calibrated "
+                              "assembly_registered field_registered; from frame 28 (wall 1.4 s) "
+                              "calibrated field_registered; actions: kill_daemon at 30 s"),
+            std::string::npos)
+      << moved.detail;
 }
 
 TEST_F(ExpectationCheck, StatusBitNamesAreTheServiceDocsNames) {
