@@ -46,8 +46,15 @@ set(ORBITMON_PY_TEST_ENV
   "PYTHONDONTWRITEBYTECODE=1")
 # Cross builds: the ARM orbitmond is started through the emulator (qemu-arm -L SYSROOT), as
 # orbitmon::child_process does for the C++ tests (hil_sim/runner/CMakeLists.txt).
+# One shell word per list element, single-quoted, so a sysroot path with spaces survives the
+# Python side's shlex.split.
 if(ORBITMON_CHILD_EMULATOR)
-  string(JOIN " " orbitmon_emulator_line ${ORBITMON_CHILD_EMULATOR})
+  set(orbitmon_emulator_words "")
+  foreach(word IN LISTS ORBITMON_CHILD_EMULATOR)
+    string(REPLACE "'" "'\\''" word "${word}")
+    list(APPEND orbitmon_emulator_words "'${word}'")
+  endforeach()
+  string(JOIN " " orbitmon_emulator_line ${orbitmon_emulator_words})
   list(APPEND ORBITMON_PY_TEST_ENV "ORBITMOND_EMULATOR=${orbitmon_emulator_line}")
 endif()
 foreach(test_name live_block mbpoll_smoke)

@@ -7,7 +7,8 @@ state in a temporary directory; stopped by PID with SIGTERM. Every wait is bound
 
 Paths come from the environment ctest sets: ORBITMOND, ORBITMON_REGISTERS_CSV,
 ORBITMON_SCENARIO_DIR, ORBITMON_MBPOLL; in a cross build also ORBITMOND_EMULATOR, the command
-that runs the ARM orbitmond here ("qemu-arm -L SYSROOT"; it passes SIGTERM on to the daemon).
+that runs the ARM orbitmond here as shell words ("'qemu-arm' '-L' 'SYSROOT'", split with shlex;
+qemu passes SIGTERM on to the daemon).
 """
 
 import csv
