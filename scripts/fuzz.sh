@@ -75,7 +75,8 @@ while (($# > 0)); do
     -*) die "unknown option '$1'" ;;
     *)
       [[ -v "max_len[$1]" ]] || die "unknown harness '$1'; allowed: ${all_harnesses[*]}"
-      harnesses+=("$1")
+      # Once each: two runs of one harness would share its run directory.
+      [[ " ${harnesses[*]} " == *" $1 "* ]] || harnesses+=("$1")
       shift
       ;;
   esac
@@ -133,6 +134,7 @@ run_harness() {
   (cd "$run" && "$binary" "${args[@]}" "${corpora[@]}") >"$run/fuzz.log" 2>&1 || status=$?
   local logs=("$run/fuzz.log")
   ((jobs > 1)) && logs=("$run"/fuzz-*.log)
+  [[ -e "${logs[0]}" ]] || logs=("$run/fuzz.log")  # no job logs: it failed before starting them
 
   local last execs rate files summary
   last="$(cat "${logs[@]}" | grep -E '^#[0-9]+' | tail -n 1 || true)"

@@ -128,7 +128,8 @@ bool ProcessingThread::handle_one() noexcept {
   }
   snapshot_.publish(out);
   note_publication(end, duration);
-  processed_.fetch_add(1, kRelaxed);
+  // Release: a reader that sees the count also sees the delay counters of that frame.
+  processed_.fetch_add(1, std::memory_order_release);
   if (features_out_ != nullptr && !features_out_failed_.load(kRelaxed)) {
     try {
       if (!features_out_->write(out)) features_out_failed_.store(true, kRelaxed);

@@ -54,7 +54,7 @@ class ProcessingThread {
   [[nodiscard]] std::uint64_t heartbeat() const noexcept { return heartbeat_.load(kRelaxed); }
   [[nodiscard]] std::uint64_t frames_taken() const noexcept { return taken_.load(kRelaxed); }
   [[nodiscard]] std::uint64_t frames_processed() const noexcept {
-    return processed_.load(kRelaxed);
+    return processed_.load(std::memory_order_acquire);
   }
   [[nodiscard]] std::uint64_t frames_after_end() const noexcept {
     return after_end_.load(kRelaxed);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -498,6 +499,11 @@ std::string commissioning_bits(const LiveValues& v) {
 // never set, set late, or set and lost again.
 std::string commissioning_story(const RunRecord& r, int instance) {
   constexpr int kMaxChanges = 12;
+  const auto centi = [](double seconds) {  // the times to 10 ms, whatever their size
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(2) << seconds;
+    return o.str();
+  };
   std::ostringstream d;
   d << "; instance " << instance << " polls:";
   std::string bits;
@@ -510,15 +516,15 @@ std::string commissioning_story(const RunRecord& r, int instance) {
       d << " …";
       break;
     }
-    d << " from frame " << p.live.frame_counter << " (wall " << num(p.wall_s, 2) << " s) " << now
+    d << " from frame " << p.live.frame_counter << " (wall " << centi(p.wall_s) << " s) " << now
       << ";";
     bits = now;
   }
   d << " actions:";
   for (const ActionRecord& a : r.actions) {
     if (a.instance != instance) continue;
-    d << " " << to_string(a.action.kind) << " at " << num(a.action.at_s) << " s ran "
-      << num(a.started_run_s, 2) << ".." << num(a.finished_run_s, 2)
+    d << " " << to_string(a.action.kind) << " at " << num(a.action.at_s) << " s ran (run time) "
+      << centi(a.started_run_s) << ".." << centi(a.finished_run_s)
       << " s: " << (a.outcome.empty() ? "-" : a.outcome) << ";";
   }
   return d.str();

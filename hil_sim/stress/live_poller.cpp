@@ -19,7 +19,7 @@ constexpr std::chrono::milliseconds kResponseTimeout{1000};
 }  // namespace
 
 void count_frame(PollerCounts& c, std::uint64_t frame, std::chrono::nanoseconds span,
-                 std::chrono::nanoseconds own_wait, std::chrono::nanoseconds frame_time) {
+                 std::chrono::nanoseconds own_wait, std::chrono::nanoseconds burst_span) {
   if (frame == 0) return;  // nothing published yet
   if (c.first_frame == 0) {
     c.first_frame = frame;
@@ -29,7 +29,7 @@ void count_frame(PollerCounts& c, std::uint64_t frame, std::chrono::nanoseconds 
     ++c.gaps;
     const std::uint64_t missed = frame - c.last_frame - 1;
     c.frames_missed += missed;
-    if (2 * span <= frame_time) {
+    if (span <= burst_span) {
       ++c.burst_gaps;
       if (c.burst_frames.size() < PollerCounts::kKeptBursts) c.burst_frames.push_back(frame);
     } else {
@@ -43,8 +43,8 @@ void count_frame(PollerCounts& c, std::uint64_t frame, std::chrono::nanoseconds 
 }
 
 LivePoller::LivePoller(int port, std::chrono::microseconds period,
-                       std::chrono::microseconds frame_time)
-    : port_(port), period_(period), frame_time_(frame_time), thread_([this] { run(); }) {}
+                       std::chrono::microseconds burst_span)
+    : port_(port), period_(period), burst_span_(burst_span), thread_([this] { run(); }) {}
 
 LivePoller::~LivePoller() {
   stop();
@@ -108,7 +108,7 @@ void LivePoller::run() {
       last_sent = t0;
       last_answered = t1;
       if (live->has(dropped_bit)) ++c.frames_dropped_bit;
-      count_frame(c, live->frame_counter, span, own_wait, frame_time_);
+      count_frame(c, live->frame_counter, span, own_wait, burst_span_);
     }
     // A fixed cycle; a late cycle starts the next one from now (no burst of catch-up polls).
     next += period_;

@@ -36,19 +36,25 @@ double SoakOptions::effective_poll_period_ms() const {
   return poll_period_ms.value_or(1000.0 / speed / 8.0);
 }
 
+double SoakOptions::burst_span_ms() const {
+  return 500.0 / speed - kPaceCatchUpMs;
+}
+
 std::string check_soak_options(const SoakOptions& o) {
   std::ostringstream e;
   if (!std::filesystem::is_regular_file(o.orbitmond)) {
     e << "--orbitmond " << o.orbitmond.string() << ": no such file";
   } else if (!std::filesystem::is_regular_file(o.scenario)) {
     e << "--scenario " << o.scenario.string() << ": no such file";
-  } else if (o.poll_period_ms && *o.poll_period_ms >= 500.0 / o.speed) {
-    e << "--poll-period-ms " << *o.poll_period_ms << " is not below half a frame ("
-      << 500.0 / o.speed << " ms of wall time at --speed " << o.speed
-      << "): the pollers would miss frames published on time";
+  } else if (o.effective_poll_period_ms() >= o.burst_span_ms()) {
+    e << (o.poll_period_ms ? "--poll-period-ms " : "the default poll period ")
+      << o.effective_poll_period_ms() << " ms is not below " << o.burst_span_ms()
+      << " ms (half a frame of wall time at --speed " << o.speed << ", less the paced clock's "
+      << kPaceCatchUpMs << " ms catch-up): a skipped value could not be told from a poll stall"
+      << (o.poll_period_ms ? " (poll more often)" : " (lower --speed or set --poll-period-ms)");
   } else if (o.effective_poll_period_ms() < 0.5) {
-    e << "--speed " << o.speed << " needs polls every " << o.effective_poll_period_ms()
-      << " ms to see every frame; allowed down to 0.5 ms (lower --speed or set --poll-period-ms)";
+    e << "--poll-period-ms " << o.effective_poll_period_ms()
+      << " is below 0.5 ms: the pollers would load the machine more than the device";
   } else {
     const long after = (o.target_frames() - o.warm_up_frames()) / o.sample_frames();
     if (o.warm_up_frames() >= o.target_frames()) {

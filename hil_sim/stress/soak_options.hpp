@@ -7,6 +7,11 @@
 
 namespace orbitmon::hil_sim::stress {
 
+// How far orbitmond's paced virtual clock catches up at once after falling behind, in wall ms
+// (PacedClock::kMaxLagNs, firmware/orbitmond/paced_clock.hpp; a test keeps the two equal): a
+// value published on time may stay up this much less than half a frame of wall time.
+inline constexpr double kPaceCatchUpMs = 5.0;
+
 struct SoakOptions {
   std::filesystem::path orbitmond;
   std::filesystem::path scenario;
@@ -26,6 +31,9 @@ struct SoakOptions {
   [[nodiscard]] long command_frames() const;
   [[nodiscard]] long warm_up_frames() const;
   [[nodiscard]] double effective_poll_period_ms() const;
+  // The longest span between two answers in which a skipped value must have been published
+  // late (a burst): half a frame of wall time less kPaceCatchUpMs (live_poller.hpp).
+  [[nodiscard]] double burst_span_ms() const;
 };
 
 // The first problem as one sentence naming the option and what is allowed, or "" when fine.

@@ -191,12 +191,12 @@ void Soak::judge_pollers(std::optional<std::uint32_t> published_late) {
   // half a frame, which only a result published late does: each burst must be matched, in time,
   // with a late result the device counted (burst_attribution.hpp). Any other burst, or a step
   // backwards, is a counter that did not step by one.
-  std::ostringstream frame_time;
-  frame_time << std::setprecision(3) << 1e3 / o_.speed;
+  std::ostringstream span;
+  span << std::setprecision(3) << o_.burst_span_ms();
   const std::uint64_t late = published_late.value_or(0);
   check(published_late && unexplained == 0 && backwards == 0, "frame_counter_continuous",
-        std::to_string(burst_gaps) + " gaps within half a frame (" + frame_time.str() +
-            " ms wall per frame), " + std::to_string(unexplained) +
+        std::to_string(burst_gaps) + " gaps within " + span.str() +
+            " ms wall (half a frame less the pace's catch-up), " + std::to_string(unexplained) +
             " of them not explained by a late result of the device near them (" +
             (published_late ? std::to_string(late) : std::string("unread")) +
             " counted in frames_published_late), " + std::to_string(backwards) +
@@ -205,15 +205,15 @@ void Soak::judge_pollers(std::optional<std::uint32_t> published_late) {
     out_ << "INFO  frames_published_late " << late
          << ": results published more than half a frame after their frame ended (the processing "
             "thread held up; at --speed "
-         << o_.speed << " half a frame is " << std::setprecision(3) << 500.0 / o_.speed
-         << " ms of wall time; the daemon's log names the longest delay)\n";
+         << std::defaultfloat << o_.speed << " half a frame is " << std::setprecision(3)
+         << 500.0 / o_.speed << " ms of wall time; the daemon's log names the longest delay)\n";
   }
   if (late_poll_gaps + slow_answer_gaps > 0) {
     std::ostringstream s;
     s << std::setprecision(4) << "INFO  poll_stalls: " << late_poll_gaps + slow_answer_gaps
       << " gaps (" << stall_missed << " values unseen) where a poller's two answers spanned "
-      << "more than half a frame (longest " << max_span_ms << " ms): " << late_poll_gaps
-      << " with the poller itself late, " << slow_answer_gaps
+      << "more than " << o_.burst_span_ms() << " ms (longest " << max_span_ms
+      << " ms): " << late_poll_gaps << " with the poller itself late, " << slow_answer_gaps
       << " with slow answers (longest answer " << max_latency_ms << " ms)\n";
     out_ << s.str();
   }
@@ -247,7 +247,7 @@ bool Soak::run() {
        << (o_.keep_dir ? daemon_->dir().string() : "") << std::endl;
   for (int i = 0; i < o_.pollers; ++i) {
     pollers_.push_back(std::make_unique<LivePoller>(
-        daemon_->port(), period, std::chrono::microseconds(std::lround(1e6 / o_.speed))));
+        daemon_->port(), period, std::chrono::microseconds(std::lround(o_.burst_span_ms() * 1e3))));
   }
   const auto target = static_cast<std::uint64_t>(o_.target_frames());
   // Twice the paced duration plus start-up: only a run that stalls reaches it.

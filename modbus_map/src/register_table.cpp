@@ -383,7 +383,7 @@ class Table {
     // Appended after the block's first layout so no address moved (map_version unchanged).
     num("frames_published_late", RegType::u32, "",
         "Results published more than half a frame after their frame ended (processing held "
-        "up); while 0, polling twice per frame sees every frame_counter value.",
+        "up); while 0, polling more than twice per frame sees every frame_counter value.",
         [](const DeviceView& v) { return low32(v.device.frames_published_late); });
   }
 

@@ -44,7 +44,7 @@ TEST_F(PublicationDelay, ResultsPublishedMoreThanHalfAFrameLateAreCounted) {
   ProcessingThread thread(pool, backend, snapshot, DeviceState{}, core::Thresholds{}, nullptr,
                           std::nullopt);
   thread.start();
-  process_one(thread, backend, 30);   // the usual is a few ms; this is still far from late
+  process_one(thread, backend, 30);   // the usual: 23 ms resampler delay + wake-ups, processing
   process_one(thread, backend, 500);  // exactly half a frame: the value still stays half a frame
   EXPECT_EQ(thread.frames_published_late(), 0u);
   EXPECT_EQ(thread.max_publication_delay_ns(), 500 * kMs);

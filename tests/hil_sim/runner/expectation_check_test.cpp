@@ -339,7 +339,7 @@ TEST_F(ExpectationCheck, StateIntactAcrossAKill) {
   const CheckResult moved = check_expectation(e, run_, player_);
   EXPECT_FALSE(moved.passed);
   EXPECT_NE(moved.detail.find("instance 0 polls: from frame 1 (wall 0.05 s) calibrated "
-                              "assembly_registered field_registered; from frame 28 (wall 1.4 s) "
+                              "assembly_registered field_registered; from frame 28 (wall 1.40 s) "
                               "calibrated field_registered; actions: kill_daemon at 30 s"),
             std::string::npos)
       << moved.detail;

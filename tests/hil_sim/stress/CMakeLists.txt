@@ -5,6 +5,8 @@
 add_executable(stress_tests stress_parts_test.cpp stress_cli_test.cpp)
 target_link_libraries(stress_tests PRIVATE orbitmon::stress orbitmon_test_dirs GTest::gtest_main
                                            orbitmon_warnings)
+# paced_clock.hpp: the soak's pace catch-up constant is checked against orbitmond's.
+target_include_directories(stress_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/orbitmond)
 target_compile_definitions(stress_tests PRIVATE
   ORBIT_SOAK_PATH="$<TARGET_FILE:orbit-soak>"
   ORBIT_NETFUZZ_PATH="$<TARGET_FILE:orbit-netfuzz>")

@@ -14,6 +14,7 @@
 #include "latency_stats.hpp"
 #include "live_poller.hpp"
 #include "orbitmon/modbus_map/register_table.hpp"
+#include "paced_clock.hpp"
 #include "process_stats.hpp"
 #include "soak_options.hpp"
 
@@ -88,26 +89,29 @@ TEST(CommandCycle, AlternatesAnAlarmLimitAndAnAnalysisThresholdBothWritableF32) 
 }
 
 // A skipped value needs a late publication by the device only if the poller's two answers were
-// at most half a frame apart (a value on time stays published at least that long): a burst.
-// Otherwise a poll stall, blamed on the poller when its own wait was the larger part of the span,
-// else on slow answers.
+// at most B apart (a value on time stays published at least that long; 7.5 ms at speed 40): a
+// burst. Otherwise a poll stall, blamed on the poller when its own wait was the larger part of
+// the span, else on slow answers.
 TEST(LivePollerCounts, TellsLatePollsSlowAnswersAndBurstsApart) {
+  using std::chrono::microseconds;
   using std::chrono::milliseconds;
-  const milliseconds frame{25};
-  orbitmon::hil_sim::stress::PollerCounts c;
-  const auto answer = [&](std::uint64_t f, int span_ms, int own_wait_ms) {
-    orbitmon::hil_sim::stress::count_frame(c, f, milliseconds(span_ms), milliseconds(own_wait_ms),
-                                           frame);
+  SoakOptions o;  // speed 40
+  const microseconds burst_span{std::lround(o.burst_span_ms() * 1e3)};
+  ASSERT_EQ(burst_span, microseconds(7500));
+  PollerCounts c;
+  const auto answer = [&](std::uint64_t f, microseconds span, microseconds own_wait) {
+    count_frame(c, f, span, own_wait, burst_span);
   };
-  answer(0, 0, 0);  // nothing published yet: not counted
+  const auto ms = [](int n) { return microseconds(milliseconds(n)); };
+  answer(0, ms(0), ms(0));  // nothing published yet: not counted
   EXPECT_EQ(c.first_frame, 0u);
-  answer(7, 0, 0);
-  answer(7, 3, 2);     // repeat
-  answer(8, 3, 2);     // +1
-  answer(10, 13, 10);  // one value missed in 13 ms (over half a frame), 10 of them waiting: late
-  answer(12, 13, 5);   // one missed, 8 ms in the round trips: slow answers
-  answer(15, 12, 9);   // two missed inside 12 ms, under half a frame: a burst
-  answer(14, 3, 2);    // backwards
+  answer(7, ms(0), ms(0));
+  answer(7, ms(3), ms(2));        // repeat
+  answer(8, ms(3), ms(2));        // +1
+  answer(10, ms(8), ms(6));       // one value missed in 8 ms (over B), 6 of them waiting: late
+  answer(12, ms(8), ms(3));       // one missed, 5 ms in the round trips: slow answers
+  answer(15, burst_span, ms(5));  // two missed inside B: a burst
+  answer(14, ms(3), ms(2));       // backwards
   EXPECT_EQ(c.first_frame, 7u);
   EXPECT_EQ(c.last_frame, 14u);
   EXPECT_EQ(c.steps, 1u);
@@ -117,8 +121,29 @@ TEST(LivePollerCounts, TellsLatePollsSlowAnswersAndBurstsApart) {
   EXPECT_EQ(c.slow_answer_gaps, 1u);
   EXPECT_EQ(c.stall_missed, 2u);
   EXPECT_EQ(c.burst_gaps, 1u);
+  EXPECT_EQ(c.burst_frames, (std::vector<std::uint64_t>{15}));
   EXPECT_EQ(c.backwards, 1u);
 }
+
+// The soak matches the kept burst frames with the device's late results; beyond the cap they
+// are only counted (and the soak treats those as unexplained).
+TEST(LivePollerCounts, KeepsTheFirstBurstFramesUpToTheCap) {
+  PollerCounts c;
+  const std::chrono::microseconds span{1000};
+  std::uint64_t f = 1;
+  count_frame(c, f, span, span, span);
+  for (std::size_t i = 0; i < PollerCounts::kKeptBursts + 5; ++i) {
+    f += 2;
+    count_frame(c, f, span, span, span);
+  }
+  EXPECT_EQ(c.burst_gaps, PollerCounts::kKeptBursts + 5);
+  ASSERT_EQ(c.burst_frames.size(), PollerCounts::kKeptBursts);
+  EXPECT_EQ(c.burst_frames.front(), 3u);
+  EXPECT_EQ(c.burst_frames.back(), 1 + 2 * PollerCounts::kKeptBursts);
+}
+
+// The soak's idea of the pace's catch-up is orbitmond's.
+static_assert(kPaceCatchUpMs * 1e6 == static_cast<double>(orbitmond::PacedClock::kMaxLagNs));
 
 // Checkpoints every 600 frames; the device counted one late result in (600, 1200] and two in
 // (2400, 3000]. A burst is explained only by a late result in its own interval or one either
@@ -206,9 +231,17 @@ TEST(SoakOptions, RefusesWhatCannotBeJudged) {
             std::string::npos)
       << check_soak_options(few);
   SoakOptions slow = o;
-  slow.poll_period_ms = 12.5;  // a frame is 25 ms at speed 40
-  EXPECT_NE(check_soak_options(slow).find("is not below half a frame"), std::string::npos)
+  slow.poll_period_ms = 7.5;  // B at speed 40: half of a 25 ms frame less 5 ms
+  EXPECT_NE(check_soak_options(slow).find("--poll-period-ms 7.5 ms is not below 7.5 ms"),
+            std::string::npos)
       << check_soak_options(slow);
+  slow.poll_period_ms = 7.4;
+  EXPECT_EQ(check_soak_options(slow), "");
+  SoakOptions fast = o;
+  fast.speed = 80.0;  // B 1.25 ms, the default period (1/8 frame) 1.5625 ms
+  EXPECT_NE(check_soak_options(fast).find("the default poll period 1.5625 ms is not below 1.25"),
+            std::string::npos)
+      << check_soak_options(fast);
   SoakOptions missing = o;
   missing.orbitmond = "/nonexistent/orbitmond";
   EXPECT_NE(check_soak_options(missing).find("no such file"), std::string::npos);
