@@ -64,9 +64,10 @@ class ProcessingThread {
   }
   // Frames whose result was published more than half a frame after the frame ended (on the
   // backend's clock), and the longest such delay: the processing thread was held up. While it
-  // stays 0 every value stays published for more than half a frame, so a PLC polling twice per
-  // frame sees every frame_counter value (docs/plc-integration.md). Not counted in virtual time
-  // run as fast as the CPU allows (no --speed), where delays say nothing about wall time.
+  // stays 0 every value stays published for at least half a frame, so a PLC polling more than
+  // twice per frame sees every frame_counter value (docs/plc-integration.md). Not counted in
+  // virtual time run as fast as the CPU allows (no --speed), where delays say nothing about wall
+  // time.
   [[nodiscard]] std::uint64_t frames_published_late() const noexcept {
     return published_late_.load(kRelaxed);
   }

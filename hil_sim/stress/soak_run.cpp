@@ -187,10 +187,11 @@ void Soak::judge_pollers(std::optional<std::uint32_t> published_late) {
   // The device steps its frame counter by one per frame. A poller sees a subset: a gap in a poll
   // stall is the poller or the machine (reported; the device's side is judged by its own
   // counters: frame_count, dropped_frames; the server's responsiveness has its bound in
-  // orbit-netfuzz, p99 < 5 ms under attack). A gap in a burst needs a value replaced in under
-  // half a frame, which only a result published late does: each burst must be matched, in time,
-  // with a late result the device counted (burst_attribution.hpp). Any other burst, or a step
-  // backwards, is a counter that did not step by one.
+  // orbit-netfuzz, p99 < 5 ms under attack). A gap in a burst needs a value replaced within the
+  // burst span (half a frame less the pace's catch-up), which only a result published late does:
+  // each burst must be matched, in time, with a late result the device counted
+  // (burst_attribution.hpp). Any other burst, or a step backwards, is a counter that did not step
+  // by one.
   std::ostringstream span;
   span << std::setprecision(3) << o_.burst_span_ms();
   const std::uint64_t late = published_late.value_or(0);
